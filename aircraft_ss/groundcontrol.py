@@ -145,8 +145,8 @@ class ClosedLoopRun:
         return control_plot([lines], [[ax]], ax.figure, legend)
 
 
-def closed_loop_run(plant: GroundPlant, design, profile, speed, duration, dt=5e-4,
-                    limits: ActuatorLimits = ActuatorLimits()) -> ClosedLoopRun:
+def closed_loop_run(plant: GroundPlant, design, profile, speed, duration, dt=1e-3,
+                    limits: ActuatorLimits = ActuatorLimits(), method="etdrk4") -> ClosedLoopRun:
     """A taxi run of the nonlinear plant under an active-gear design.
 
     Parameters
@@ -161,8 +161,17 @@ def closed_loop_run(plant: GroundPlant, design, profile, speed, duration, dt=5e-
     duration : float
         Run length (s).
     dt : float, optional
-        RK4 step (s); checked against the fastest closed-loop pole and the lag.
+        Step (s); default 1 ms. With ``method="rk4"`` it is checked against
+        the fastest closed-loop pole and the lag (an LQG design's Kalman
+        filter, near -1.5e5 1/s, then needs about 2e-5 s).
     limits : ActuatorLimits, optional
+    method : {"etdrk4", "rk4"}, optional
+        ``"etdrk4"`` (default): the closed loop linearised at the static
+        equilibrium (plant, sensors, controller and actuator lag) is
+        integrated exactly, and what the gear laws and the saturation add
+        to it to fourth order (:func:`aircraft_ss.nonlinear.integrate`); the
+        step is then limited only by the gear laws' own stiffness.
+        ``"rk4"``: the classical RK4 on the whole loop.
 
     Returns
     -------
@@ -181,6 +190,10 @@ def closed_loop_run(plant: GroundPlant, design, profile, speed, duration, dt=5e-
                          f"{model.actuators}")
     V = positive("speed", speed, "m/s")
     T = positive("duration", duration, "s")
+    if method == "etdrk4":
+        return _closed_loop_etd(plant, design, profile, V, T, dt, limits)
+    if method != "rk4":
+        raise ValueError(f"method must be one of 'etdrk4', 'rk4', got {method!r}")
     dt = plant.check_step(dt)
     lam = max(np.abs(np.linalg.eigvals(design.closed_loop.A)).max(initial=0.0), 1.0 / limits.lag)
     if dt * lam > RK4_LIMIT:
@@ -230,6 +243,71 @@ def closed_loop_run(plant: GroundPlant, design, profile, speed, duration, dt=5e-
     run = ground_runs(plant, f"taxi at {V:g} m/s, design {design.name}", th[::2], Y[:, None],
                 R[::2, None], RDtrue[::2, None], None, U=Uout[:, None])[0]
     return ClosedLoopRun(design.name, run, Uout.T, Cmd.T, limits)
+
+
+def _closed_loop_etd(plant: GroundPlant, design, profile, V, T, dt, limits):
+    """:func:`closed_loop_run` by ETDRK4 about the linearised closed loop."""
+    from ._expint import ETDRK4, jacobians
+    from .nonlinear import etd_matrices, remainder_function
+
+    model = plant.model
+    dt = plant.check_step(dt, "etdrk4")
+    n, na, g = model.n, len(model.actuators), len(plant.laws)
+    N = max(int(math.ceil(T / dt - 1e-9)), 1)
+    th = np.arange(2 * N + 1) * dt / 2
+    R, RDtrue = runway_inputs(plant, profile, V * th, V)
+    R = R[:, None]
+    RD = (R[2::2] - R[:-2:2]) / dt
+    Ck, Dk, Pa, _ = _sensor_maps(design, plant)
+    ctrl = design.controller
+    Ac, Bc, Cc, Dc = (np.asarray(m, dtype=float) for m in (ctrl.A, ctrl.B, ctrl.C, ctrl.D))
+    nc = Ac.shape[0]
+    J, Jr, Jd, BN = (a[0] if a.ndim == 3 else a for a in etd_matrices(plant))
+    FT = plant.F.T
+    Fmax, tau = limits.force, limits.lag
+    m = 2 * n
+
+    def loop(Z, r, rd, dF, sat):
+        """Closed-loop rate, affine in every argument, and the command (N)."""
+        Y, xc, u = Z[:, :m], Z[:, m:m + nc], Z[:, m + nc:]
+        nv = np.concatenate([dF, np.zeros((Z.shape[0], 1)), u], axis=-1)
+        Yd = Y @ J.T + r @ Jr.T + rd @ Jd.T + nv @ BN.T
+        xdd = Yd[:, n:] + rd @ FT
+        y = Y @ Ck.T + np.concatenate([r, u], axis=-1) @ Dk.T + xdd @ Pa.T
+        cmd = xc @ Cc.T + y @ Dc.T
+        dxc = xc @ Ac.T + y @ Bc.T
+        return np.concatenate([Yd, dxc, (cmd + sat - u) / tau], axis=-1), cmd
+
+    mz, ng = m + nc + na, R.shape[-1]
+    zero_f, zero_s = np.zeros((1, 2 * g)), np.zeros((1, na))
+    Jcl, Jrcl, Jdcl = (a[0] for a in jacobians(lambda Z, r, rd: loop(Z, r, rd, zero_f, zero_s)[0], mz, ng))
+    z0, r0 = np.zeros((1, mz)), np.zeros((1, ng))
+    BNcl = np.empty((mz, 2 * g + na))
+    for j in range(2 * g + na):  # affine in the remainder: one difference per column is exact
+        e = np.zeros((1, 2 * g + na))
+        e[0, j] = 1.0
+        BNcl[:, j] = loop(z0, r0, r0, e[:, :2 * g], e[:, 2 * g:])[0][0]
+    plant_rem = remainder_function(plant, R, RD)
+
+    def remainder(Z, i, k):
+        dF = plant_rem(Z[:, :m], i, k)[:, :2 * g]
+        _, cmd = loop(Z, R[i], RD[k], dF, zero_s)
+        return np.concatenate([dF, np.clip(cmd, -Fmax, Fmax) - cmd], axis=-1)
+
+    stepper = ETDRK4(Jcl, Jrcl, Jdcl, dt, BNcl)
+    Z = stepper.run(remainder, np.zeros((1, mz)), R, RD, N)[:, 0]
+    # commands at the steps, all at once (the last step's runway rate held)
+    RDs = np.concatenate([RD[:, 0], RD[-1:, 0]])
+    Rs = R[::2, 0]
+    rem_t = remainder_function(plant, Rs[None], RDs[None])
+    dF = rem_t(Z[:, :m], 0, 0)[:, :2 * g]
+    _, Cmd = loop(Z, Rs, RDs, dF, np.zeros((N + 1, na)))
+    Y = Z[:, :m].copy()
+    Y[:, n:] += Rs @ FT
+    Uout = Z[:, m + nc:]
+    run = ground_runs(plant, f"taxi at {V:g} m/s, design {design.name}", th[::2], Y[:, None],
+                      R[::2], RDtrue[::2, None], None, U=Uout[:, None])[0]
+    return ClosedLoopRun(design.name, run, Uout.T.copy(), Cmd.T.copy(), limits)
 
 
 @dataclass(frozen=True, eq=False)
@@ -327,8 +405,8 @@ class ActiveComparison:
         return control_plot([list(nl) + list(li)], [[ax]], ax.figure, legend)
 
 
-def compare_designs(plant: GroundPlant, designs, profile, speed, duration, dt=5e-4,
-                    limits: ActuatorLimits = ActuatorLimits()) -> ActiveComparison:
+def compare_designs(plant: GroundPlant, designs, profile, speed, duration, dt=1e-3,
+                    limits: ActuatorLimits = ActuatorLimits(), method="etdrk4") -> ActiveComparison:
     """Every design on the nonlinear plant with actuator limits, beside the linear prediction.
 
     Parameters
@@ -338,8 +416,10 @@ def compare_designs(plant: GroundPlant, designs, profile, speed, duration, dt=5e
     profile : Profile
         The runway (e.g. ``runway.iso8608("C", ...)``).
     speed, duration, dt : float
-        m/s, s, s.
+        m/s, s, s (``dt`` default 1 ms).
     limits : ActuatorLimits, optional
+    method : {"etdrk4", "rk4"}, optional
+        Integration method of every run (:func:`closed_loop_run`).
 
     Returns
     -------
@@ -351,7 +431,7 @@ def compare_designs(plant: GroundPlant, designs, profile, speed, duration, dt=5e
 
     model = plant.model
     seat = f"{model.topology.occupant().seat}_ddot"
-    passive = taxi(plant, profile, speed, duration=duration, dt=dt)
+    passive = taxi(plant, profile, speed, duration=duration, dt=dt, method=method)
     t = passive.time
     R, _ = runway_inputs(plant, profile, speed * t, speed)
     settle = min(2.0, max(t[-1] - 1.0, 0.0) / 2)
@@ -363,7 +443,7 @@ def compare_designs(plant: GroundPlant, designs, profile, speed, duration, dt=5e
         resp = modal_forced_response(design.closed_loop, t, R.T)
         return a_w(t, resp.outputs[list(resp.output_labels).index(seat)])
 
-    runs = [closed_loop_run(plant, d, profile, speed, duration, dt, limits) for d in designs]
+    runs = [closed_loop_run(plant, d, profile, speed, duration, dt, limits, method) for d in designs]
     return ActiveComparison(
         tuple(d.name for d in designs), a_w(t, passive.seat_acceleration),
         linear(passive_design(model)),

@@ -39,7 +39,8 @@ from .gear import G, OleoStrut, Tyre, calibrate_oleo
 from .model import Model
 from .statespace import output_groups, state_names
 
-__all__ = ["GroundPlant", "GearLaw", "GroundRun", "ground_plant", "rk4", "airborne_state", "landing",
+__all__ = ["GroundPlant", "GearLaw", "GroundRun", "ground_plant", "integrate", "rk4", "rate_function",
+           "remainder_function", "etd_matrices", "airborne_state", "landing",
            "taxi", "taxi_runs", "takeoff", "runway_inputs", "PILOT_LIMIT", "taxi_reference",
            "monte_carlo", "MonteCarloResult", "LinearComparison", "compare_bumps", "compare_landings",
            "stack_plants", "ground_runs"]
@@ -422,30 +423,47 @@ class GroundPlant:
             name=name or f"{model.description.name}_{model.variant}_ground")
 
     # -- step size --------------------------------------------------------------
-    def stiffest_rate(self) -> float:
-        """Largest ``|lambda|`` (1/s) of the plant linearised on the ground or on a stop.
+    def stiffest_rate(self, method="rk4") -> float:
+        """Largest ``|lambda|`` (1/s) that an explicit step of ``method`` must resolve.
+
+        Parameters
+        ----------
+        method : {"rk4", "etdrk4"}, optional
+            ``"rk4"``: the larger of the linear plant's fastest eigenvalue
+            magnitude and that of the plant with every stop engaged (strut
+            stiffness raised by the stop stiffness). ``"etdrk4"`` integrates
+            the linear plant exactly, so only what the gear laws add to it
+            counts: the natural frequency of the stop and tyre stiffnesses on
+            the masses (a stop engaging, a tyre leaving the ground).
 
         Returns
         -------
         float
-            The larger of the linear plant's fastest eigenvalue magnitude and
-            that of the plant with every stop engaged (strut stiffness raised
-            by the stop stiffness), rad/s.
+            Rate (1/s).
         """
-        lam = np.abs(np.linalg.eigvals(self.model.to_statespace().A)).max()
         n = self.model.n
         stops = np.atleast_2d(self._p["stop_stiffness"]).max(axis=0)  # stiffest of stacked sets
-        K = self.model.K + sum(k * np.outer(u, u) for k, u in zip(stops, self.U_s))
+        dK = sum(k * np.outer(u, u) for k, u in zip(stops, self.U_s))
+        if method == "etdrk4":
+            dK = dK + sum(k * np.outer(u, u) for k, u in zip(self._kt, self.U_t))
+            w = scipy.linalg.eigh(dK, self.model.M, eigvals_only=True)
+            return float(np.sqrt(max(w.max(), 0.0)))
+        if method != "rk4":
+            raise ValueError(f"method must be one of 'etdrk4', 'rk4', got {method!r}")
+        lam = np.abs(np.linalg.eigvals(self.model.to_statespace().A)).max()
+        K = self.model.K + dK
         A = np.block([[np.zeros((n, n)), np.eye(n)], [-self.Minv @ K, -self.Minv @ self.model.C]])
         return float(max(lam, np.abs(np.linalg.eigvals(A)).max()))
 
-    def check_step(self, dt) -> float:
-        """The step ``dt`` (s) if RK4 resolves the stiffest mode with it.
+    def check_step(self, dt, method="rk4") -> float:
+        """The step ``dt`` (s) if ``method`` resolves the stiffest mode it steps explicitly.
 
         Parameters
         ----------
         dt : float
-            RK4 step (s), > 0.
+            Step (s), > 0.
+        method : {"rk4", "etdrk4"}, optional
+            See :meth:`stiffest_rate`.
 
         Returns
         -------
@@ -459,17 +477,20 @@ class GroundPlant:
             message gives the largest usable step.
         """
         dt = positive("dt", dt, "s")
-        lam = self.stiffest_rate()
+        lam = self.stiffest_rate(method)
         if dt * lam > RK4_LIMIT:
+            what = "stiffest mode" if method == "rk4" else "stiffest mode of the gear laws (stops, tyres)"
             raise ValueError(
-                f"dt = {dt:g} s is too coarse for the stiffest mode (|lambda| = {lam:.4g} 1/s, "
-                f"dt |lambda| = {dt * lam:.3g} > {RK4_LIMIT:g}, the RK4 stability limit); "
+                f"dt = {dt:g} s is too coarse for the {what} (|lambda| = {lam:.4g} 1/s, "
+                f"dt |lambda| = {dt * lam:.3g} > {RK4_LIMIT:g}, the {method} stability limit); "
                 f"use dt <= {RK4_LIMIT / lam:.3g} s")
         return dt
 
     def __getstate__(self):
         state = dict(self.__dict__)
         state.pop("_strut", None)  # a closure: rebuilt on unpickling
+        state.pop("_etd", None)  # caches of the ETDRK4 step matrices: rebuilt on use
+        state.pop("_steppers", None)
         return state
 
     def __setstate__(self, state):
@@ -539,6 +560,8 @@ def stack_plants(plants) -> GroundPlant:
                 and np.array_equal(p._kt, first._kt) and np.array_equal(p.d_eq, first.d_eq)):
             raise ModelError(f"plants[{i}] is not of the same model as plants[0]")
     out = copy.copy(first)
+    out.__dict__.pop("_etd", None)  # the first plant's ETDRK4 caches
+    out.__dict__.pop("_steppers", None)
     out._p = {k: np.stack([p._p[k] for p in plants]) for k in first._p}
     out.s_eq = np.stack([p.s_eq for p in plants])
     out.laws = first.laws
@@ -558,8 +581,169 @@ def stack_plants(plants) -> GroundPlant:
 PILOT_LIMIT = 0.4 * G
 
 
-def rk4(plant: GroundPlant, y0, dt, R, lift=None, U=None, engine="auto"):
-    """Integrate a stack of runs with the classical fixed-step RK4, vectorised over runs.
+def rate_function(plant: GroundPlant, R, RD, lift=None, U=None):
+    """The rate of the integrators' states ``[x, w]``, with ``w = x' - F r``, along a run.
+
+    Parameters
+    ----------
+    plant : GroundPlant
+    R : ndarray, shape (2N + 1, B, n_ground)
+        Runway heights (m) at the half steps.
+    RD : ndarray, shape (N, B, n_ground)
+        Runway rates (m/s) over each step (their secants).
+    lift : ndarray, shape (2N + 1, B), optional
+        Lift over weight (-) at the half steps.
+    U : ndarray, shape (2N + 1, B, n_act), optional
+        Actuator forces (N) at the half steps.
+
+    Returns
+    -------
+    callable
+        ``rate(Y, i, k)``: for states ``Y`` (B, 2n) at half step ``i`` of
+        step ``k``, their rates (B, 2n): m/s and rad/s, then m/s^2 and
+        rad/s^2. In contact the runway rate cancels from ``w'``, so its jumps
+        (a piecewise-linear runway) do not spoil the order of a method.
+    """
+    n = plant.model.n
+    g = len(plant.laws)
+    ng = R.shape[-1]
+    Ux = np.vstack([plant.U_s, plant.U_t]).T  # (n, 2g)
+    A_x, A_v = plant._A[:, :n].T.copy(), plant._A[:, n:].T.copy()
+    Bs, Bt = plant._Bf[:, :g].T.copy(), plant._Bf[:, g:].T.copy()
+    GT = np.hstack([plant.G_s.T, plant.G_t.T])  # (n_ground, 2g)
+    FT = plant.F.T.copy()
+    ArT, AdT = plant._Ar[:, :ng].T.copy(), plant._Ar[:, ng:].T.copy()
+    s_eq = np.atleast_2d(plant.s_eq)
+    eq = np.concatenate([s_eq, np.broadcast_to(plant.d_eq, s_eq.shape)], axis=-1)
+    strut, tyre = plant.strut_forces, plant.tyre_forces
+    ext = np.broadcast_to(plant._c0, R.shape[:2] + (n,))
+    if lift is not None:
+        ext = ext + np.asarray(lift, dtype=float)[..., None] * plant._eL
+    if U is not None:
+        ext = ext + U @ plant._Bu.T
+    has_r = plant._has_r
+
+    def rate(Y, i, k):
+        X, W = Y[:, :n], Y[:, n:]
+        r, rd = R[i], RD[k]
+        V = W + r @ FT
+        d = eq - (X @ Ux - r @ GT)
+        dv = rd @ GT - V @ Ux
+        a = (X @ A_x + V @ A_v + strut(d[:, :g], dv[:, :g]) @ Bs + tyre(d[:, g:], dv[:, g:]) @ Bt
+             + ext[i] - rd @ FT)
+        if has_r:
+            a = a + r @ ArT + rd @ AdT
+        return np.concatenate([V, a], axis=-1)
+
+    return rate
+
+
+def remainder_function(plant: GroundPlant, R, RD, lift=None, U=None):
+    """What the gear laws, the lift and the actuators add to the linearised plant, along a run.
+
+    Parameters
+    ----------
+    plant : GroundPlant
+    R : ndarray, shape (2N + 1, B, n_ground)
+        Runway heights (m) at the half steps.
+    RD : ndarray, shape (N, B, n_ground)
+        Runway rates (m/s) over each step.
+    lift : ndarray, shape (2N + 1, B), optional
+        Lift over weight (-) at the half steps.
+    U : ndarray, shape (2N + 1, B, n_act), optional
+        Actuator forces (N) at the half steps.
+
+    Returns
+    -------
+    callable
+        ``remainder(Y, i, k)`` -> (B, 2 n_gears + 1 + n_act): each strut's and
+        each tyre's force less its linearisation at the static equilibrium
+        (N), the lift over weight (-) and the actuator forces (N). With
+        :func:`etd_matrices`, ``rate(Y) = J Y + J_r r + J_d rd + BN
+        remainder(Y)`` for :func:`rate_function`'s ``rate``.
+    """
+    n = plant.model.n
+    g = len(plant.laws)
+    na = len(plant.model.actuators)
+    Ux = np.vstack([plant.U_s, plant.U_t]).T
+    GT = np.hstack([plant.G_s.T, plant.G_t.T])
+    FT = plant.F.T.copy()
+    s_eq = np.atleast_2d(plant.s_eq)
+    eq = np.concatenate([s_eq, np.broadcast_to(plant.d_eq, s_eq.shape)], axis=-1)
+    F0, Kq, Cq = _gear_linearisation(plant)
+    strut, tyre = plant.strut_forces, plant.tyre_forces
+    B = R.shape[1]
+    L = np.zeros(R.shape[:2]) if lift is None else np.broadcast_to(np.asarray(lift, dtype=float), R.shape[:2])
+    Uh = np.zeros(R.shape[:2] + (na,)) if U is None else U
+    extra = np.concatenate([L[..., None], Uh], axis=-1)
+
+    def remainder(Y, i, k):
+        X, V = Y[:, :n], Y[:, n:] + R[i] @ FT
+        q = eq - (X @ Ux - R[i] @ GT)  # strokes and tyre compressions
+        qd = RD[k] @ GT - V @ Ux
+        F = np.concatenate([strut(q[:, :g], qd[:, :g]), tyre(q[:, g:], qd[:, g:])], axis=-1)
+        return np.concatenate([F - (F0 + Kq * (q - eq) + Cq * qd), np.broadcast_to(extra[i], (B, extra.shape[-1]))],
+                              axis=-1)
+
+    return remainder
+
+
+def _gear_linearisation(plant: GroundPlant):
+    """Static forces, stiffnesses and dampings of the gear laws at the equilibrium, (S, 2g) each."""
+    s_eq = np.atleast_2d(plant.s_eq)
+    d_eq = np.broadcast_to(plant.d_eq, s_eq.shape)
+    z, e = np.zeros_like(s_eq), 1e-7
+    laws = ((plant.strut_forces, s_eq), (plant.tyre_forces, d_eq))
+    F0 = np.concatenate([f(q, z) for f, q in laws], axis=-1)
+    Kq = np.concatenate([(f(q + e, z) - f(q - e, z)) / (2 * e) for f, q in laws], axis=-1)
+    Cq = np.concatenate([(f(q, z + e) - f(q, z - e)) / (2 * e) for f, q in laws], axis=-1)
+    return F0, Kq, Cq
+
+
+def etd_matrices(plant: GroundPlant):
+    """The linear part of the ground plant, as :mod:`aircraft_ss._expint` steps it (cached).
+
+    Parameters
+    ----------
+    plant : GroundPlant
+        A plant, or a stacked one (one linear part per parameter set).
+
+    Returns
+    -------
+    J : ndarray, shape (S, 2n, 2n)
+        Jacobian (1/s) of :func:`rate_function`'s rate at the static
+        equilibrium, for ``S`` parameter sets (1 unless stacked).
+    Jr, Jd : ndarray, shape (S, 2n, n_ground)
+        Its runway-height (1/s per m) and runway-rate inputs.
+    BN : ndarray, shape (2n, 2 n_gears + 1 + n_act)
+        How :func:`remainder_function`'s entries enter the rates.
+    """
+    cached = plant.__dict__.get("_etd")
+    if cached is not None:
+        return cached
+    from ._expint import jacobians
+
+    n, g = plant.model.n, len(plant.laws)
+    ng = plant.F.shape[1]
+    BN = np.zeros((2 * n, 2 * g + 1 + len(plant.model.actuators)))
+    BN[n:] = np.hstack([plant._Bf, plant._eL[:, None], plant._Bu])
+    S = getattr(plant, "stacked", 0) or 1
+
+    def linear(Y, r, rd):  # rate less the remainder: affine, so central differences are exact
+        R, RD = r[None], rd[None]
+        return rate_function(plant, R, RD)(Y, 0, 0) - remainder_function(plant, R, RD)(Y, 0, 0) @ BN.T
+
+    out = (*jacobians(linear, 2 * n, ng, batch=S), BN)
+    plant.__dict__["_etd"] = out
+    return out
+
+
+#: Integration methods of :func:`integrate`.
+METHODS = ("etdrk4", "rk4")
+
+
+def integrate(plant: GroundPlant, y0, dt, R, lift=None, U=None, method="etdrk4", engine="auto"):
+    """Integrate a stack of runs at a fixed step, vectorised over runs.
 
     Parameters
     ----------
@@ -567,7 +751,8 @@ def rk4(plant: GroundPlant, y0, dt, R, lift=None, U=None, engine="auto"):
     y0 : ndarray, shape (B, 2n)
         Initial displacements (m, rad) and true rates (m/s, rad/s) of ``B`` runs.
     dt : float
-        Step (s); checked against the stiffest mode (:meth:`GroundPlant.check_step`).
+        Step (s); checked against the stiffest mode the method leaves to
+        explicit steps (:meth:`GroundPlant.check_step`).
     R : ndarray, shape (2N + 1, B, n_ground)
         Runway heights (m) at the half steps ``k dt / 2``. Within each step
         the runway rate is taken as the step's secant ``(r(t + dt) - r(t)) /
@@ -576,6 +761,14 @@ def rk4(plant: GroundPlant, y0, dt, R, lift=None, U=None, engine="auto"):
         Lift over weight (-) at the half steps; default none.
     U : ndarray, shape (2N + 1, B, n_act), optional
         Actuator forces (N) at the half steps; default none.
+    method : {"etdrk4", "rk4"}, optional
+        ``"etdrk4"`` (default): fourth-order exponential time differencing
+        (Cox and Matthews, 2002) about the static equilibrium; the linear
+        part of the plant (its stiff strut-damping poles included) and the
+        runway forcing, linear between half steps, are integrated exactly,
+        the nonlinear remainder of the gear laws to fourth order.
+        ``"rk4"``: the classical Runge-Kutta method, whose step the plant's
+        fastest linear pole limits.
     engine : {"auto", "numpy", "numba"}, optional
         ``"numpy"``: vectorised over the runs; ``"numba"``: a compiled
         kernel (needs the optional numba, the ``[fast]`` extra); ``"auto"``
@@ -586,15 +779,24 @@ def rk4(plant: GroundPlant, y0, dt, R, lift=None, U=None, engine="auto"):
     -------
     ndarray, shape (N + 1, B, 2n)
         States at the steps ``k dt``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from aircraft_ss import paper_model
+    >>> plant = GroundPlant(paper_model())
+    >>> R = np.full((6001, 1, 3), 0.01)        # every tyre on a 1 cm step at t = 0
+    >>> Y = integrate(plant, np.zeros((1, 22)), 1e-3, R)
+    >>> print(Y.shape, f"fuselage up {Y[-1, 0, 3] * 1e3:.1f} mm after 3 s")
+    (3001, 1, 22) fuselage up 10.1 mm after 3 s
     """
-    dt = plant.check_step(dt)
+    dt = plant.check_step(dt, method=method)
     y0 = np.atleast_2d(np.asarray(y0, dtype=float))
     nh = R.shape[0]
     if R.ndim != 3 or nh % 2 != 1:
         raise ValueError(f"R must have shape (2N + 1, B, n_ground), got {R.shape}")
     N = (nh - 1) // 2
     n = plant.model.n
-    g = len(plant.laws)
     if engine not in ("auto", "numpy", "numba"):
         raise ValueError(f"engine must be 'auto', 'numpy' or 'numba', got {engine!r}")
     stacked = getattr(plant, "stacked", 0)
@@ -605,64 +807,72 @@ def rk4(plant: GroundPlant, y0, dt, R, lift=None, U=None, engine="auto"):
     if engine != "numpy" and not stacked:
         from ._groundkernel import compiled
 
-        kernel = compiled()
+        kernel = compiled(method)
         if kernel is None and engine == "numba":
             raise ImportError("engine='numba' needs numba (pip install 'aircraft_ss[fast]')")
         if kernel is not None:
-            return _rk4_compiled(kernel, plant, y0, dt, R, lift, U)
-    Ux = np.vstack([plant.U_s, plant.U_t]).T  # (n, 2g)
-    A_x, A_v = plant._A[:, :n].T.copy(), plant._A[:, n:].T.copy()
-    Bs, Bt = plant._Bf[:, :g].T.copy(), plant._Bf[:, g:].T.copy()
-    # ground terms at every half step, once
-    Rq = np.concatenate([R @ plant.G_s.T, R @ plant.G_t.T], axis=-1)
+            return _compiled_run(kernel, method, plant, y0, dt, R, lift, U)
     RD = (R[2::2] - R[:-2:2]) / dt  # (N, B, n_ground): secant rate of each step
-    RDq = np.concatenate([RD @ plant.G_s.T, RD @ plant.G_t.T], axis=-1)
-    ext = np.broadcast_to(plant._c0, R.shape[:2] + (n,))
-    if plant._has_r:
-        ext = ext + R @ plant._Ar[:, :R.shape[-1]].T
-    if lift is not None:
-        ext = ext + np.asarray(lift, dtype=float)[..., None] * plant._eL
-    if U is not None:
-        ext = ext + U @ plant._Bu.T
-    ext = np.ascontiguousarray(ext)
-    s_eq = np.atleast_2d(plant.s_eq)
-    eq = np.concatenate([s_eq, np.broadcast_to(plant.d_eq, s_eq.shape)], axis=-1)
-    strut, tyre = plant.strut_forces, plant.tyre_forces
-
-    FT = plant.F.T.copy()
-
-    # states X and W = x' - M^-1 C_r r (the linear plant's): in contact the runway
-    # rate cancels from W', so its jumps (a piecewise-linear runway) do not
-    # spoil the order of the method
-    def acc(X, W, i, k):
-        V = W + R[i] @ FT
-        d = eq - (X @ Ux - Rq[i])
-        dv = RDq[k] - V @ Ux
-        a = X @ A_x + V @ A_v + strut(d[:, :g], dv[:, :g]) @ Bs + tyre(d[:, g:], dv[:, g:]) @ Bt \
-            + ext[i] - RD[k] @ FT
-        if plant._has_r:
-            a = a + RD[k] @ plant._Ar[:, R.shape[-1]:].T
-        return V, a
-
-    out = np.empty((N + 1,) + y0.shape)
-    X, W = y0[:, :n].copy(), y0[:, n:] - R[0] @ FT
-    out[0] = y0
-    h2, h6 = dt / 2, dt / 6
-    for k in range(N):
-        i = 2 * k
-        v1, a1 = acc(X, W, i, k)
-        v2, a2 = acc(X + h2 * v1, W + h2 * a1, i + 1, k)
-        v3, a3 = acc(X + h2 * v2, W + h2 * a2, i + 1, k)
-        v4, a4 = acc(X + dt * v3, W + dt * a3, i + 2, k)
-        X = X + h6 * (v1 + 2 * (v2 + v3) + v4)
-        W = W + h6 * (a1 + 2 * (a2 + a3) + a4)
-        out[k + 1, :, :n] = X
-        out[k + 1, :, n:] = W + R[i + 2] @ FT
-    return out
+    FT = plant.F.T
+    Y0 = np.concatenate([y0[:, :n], y0[:, n:] - R[0] @ FT], axis=-1)
+    if method == "etdrk4":
+        Y = _stepper(plant, dt).run(remainder_function(plant, R, RD, lift, U), Y0, R, RD, N)
+    else:
+        Y = np.empty((N + 1,) + y0.shape)
+        Y[0] = Yk = Y0
+        h2, h6 = dt / 2, dt / 6
+        rate = rate_function(plant, R, RD, lift, U)
+        for k in range(N):
+            i = 2 * k
+            k1 = rate(Yk, i, k)
+            k2 = rate(Yk + h2 * k1, i + 1, k)
+            k3 = rate(Yk + h2 * k2, i + 1, k)
+            k4 = rate(Yk + dt * k3, i + 2, k)
+            Y[k + 1] = Yk = Yk + h6 * (k1 + 2 * (k2 + k3) + k4)
+    Y[:, :, n:] += R[::2] @ FT  # true rates
+    return Y
 
 
-def _rk4_compiled(kernel, plant, y0, dt, R, lift, U):
-    """:func:`rk4` by the compiled kernel of :mod:`aircraft_ss._groundkernel`."""
+def _stepper(plant: GroundPlant, dt):
+    """The ETDRK4 step matrices of ``plant`` at step ``dt`` (cached per step)."""
+    from ._expint import ETDRK4
+
+    cache = plant.__dict__.setdefault("_steppers", {})
+    if dt not in cache:
+        J, Jr, Jd, BN = etd_matrices(plant)
+        cache[dt] = ETDRK4(J, Jr, Jd, dt, BN)
+    return cache[dt]
+
+
+def rk4(plant: GroundPlant, y0, dt, R, lift=None, U=None, engine="auto"):
+    """:func:`integrate` by the classical fixed-step RK4 (``method="rk4"``).
+
+    Parameters
+    ----------
+    plant : GroundPlant
+    y0 : ndarray, shape (B, 2n)
+        Initial displacements (m, rad) and true rates (m/s, rad/s).
+    dt : float
+        Step (s); RK4 needs ``dt |lambda|_max <= 2.7`` for the plant's
+        fastest pole.
+    R : ndarray, shape (2N + 1, B, n_ground)
+        Runway heights (m) at the half steps.
+    lift : ndarray, shape (2N + 1, B), optional
+        Lift over weight (-).
+    U : ndarray, shape (2N + 1, B, n_act), optional
+        Actuator forces (N).
+    engine : {"auto", "numpy", "numba"}, optional
+
+    Returns
+    -------
+    ndarray, shape (N + 1, B, 2n)
+        States at the steps ``k dt``.
+    """
+    return integrate(plant, y0, dt, R, lift, U, method="rk4", engine=engine)
+
+
+def _compiled_run(kernel, method, plant, y0, dt, R, lift, U):
+    """:func:`integrate` by the compiled kernels of :mod:`aircraft_ss._groundkernel`."""
     n = plant.model.n
     N = (R.shape[0] - 1) // 2
     B = y0.shape[0]
@@ -686,7 +896,14 @@ def _rk4_compiled(kernel, plant, y0, dt, R, lift, U):
     out[0] = y0
     X0 = np.ascontiguousarray(y0[:, :n])
     W0 = np.ascontiguousarray(y0[:, n:] - R[0] @ plant.F.T)
-    kernel(X0, W0, float(dt), R, RD, LIFT, U, out, P)
+    if method == "etdrk4":
+        st = _stepper(plant, dt)
+        M = tuple(np.ascontiguousarray(a, dtype=float) for a in (
+            st.E, st.E2, st.Q, st.f1, st.f2, st.f3, st.Ha, st.Hb, st.Hc))
+        LIN = tuple(np.ascontiguousarray(a[0], dtype=float) for a in _gear_linearisation(plant))
+        kernel(X0, W0, float(dt), R, RD, LIFT, U, out, P, M, LIN)
+    else:
+        kernel(X0, W0, float(dt), R, RD, LIFT, U, out, P)
     return out
 
 
@@ -940,7 +1157,7 @@ def airborne_state(plant: GroundPlant, sink_rate: float = 0.0) -> np.ndarray:
     return np.r_[x, -number("sink_rate", sink_rate, "m/s") * plant.rise]
 
 
-def landing(plant: GroundPlant, sink_rate, duration=1.5, dt=2.5e-4) -> GroundRun:
+def landing(plant: GroundPlant, sink_rate, duration=1.5, dt=2.5e-4, method="etdrk4") -> GroundRun:
     """Touchdown at a sink rate, lift equal to weight, gear extended and tyres unloaded.
 
     Parameters
@@ -952,7 +1169,9 @@ def landing(plant: GroundPlant, sink_rate, duration=1.5, dt=2.5e-4) -> GroundRun
     duration : float, optional
         Length of the run (s); default 1.5.
     dt : float, optional
-        RK4 step (s); default 0.25 ms.
+        Step (s); default 0.25 ms.
+    method : {"etdrk4", "rk4"}, optional
+        Integration method (:func:`integrate`).
 
     Returns
     -------
@@ -978,7 +1197,7 @@ def landing(plant: GroundPlant, sink_rate, duration=1.5, dt=2.5e-4) -> GroundRun
     ng = len(plant.model.ground_inputs)
     R = np.zeros((2 * N + 1, 1, ng))
     lift = np.ones((2 * N + 1, 1))
-    Y = rk4(plant, airborne_state(plant, vs)[None], dt, R, lift)
+    Y = integrate(plant, airborne_state(plant, vs)[None], dt, R, lift, method=method)
     return ground_runs(plant, f"landing at {vs:g} m/s", np.arange(N + 1) * dt, Y, R[::2], R[::2], lift[::2])[0]
 
 
@@ -1040,7 +1259,7 @@ def runway_inputs(plant: GroundPlant, profile, distance, speed, tracks=1):
 
 
 def taxi_runs(plant: GroundPlant, profiles, speed, duration=None, dt=1e-3, tracks=1,
-              engine="auto") -> list[GroundRun]:
+              engine="auto", method="etdrk4") -> list[GroundRun]:
     """Taxi runs at constant speed over several runways at once (one batch).
 
     Parameters
@@ -1055,13 +1274,16 @@ def taxi_runs(plant: GroundPlant, profiles, speed, duration=None, dt=1e-3, track
         Run length (s); default until the last tyre passes the end of the
         shortest profile.
     dt : float, optional
-        RK4 step (s); default 1 ms. For the paper model the strut damping
-        puts a real pole at about -2500 1/s, so RK4 at 1 ms (``h |lambda| =
-        2.5``) is stable but agrees with a tight ``solve_ivp`` run only to
-        about 1e-3 of each output's peak; 0.5 ms gives 1e-4.
+        Step (s); default 1 ms. For the paper model the strut damping puts
+        a real pole at about -2500 1/s: ETDRK4 (the default method)
+        integrates it exactly and agrees with a tight ``solve_ivp`` run to
+        2e-5 of the strut-load peak at 1 ms on ISO 8608 class C; RK4 at 1 ms
+        (``h |lambda| = 2.5``) is stable but agrees only to about 1e-2.
     tracks : {1, 2}, optional
     engine : {"auto", "numpy", "numba"}, optional
-        As for :func:`rk4`.
+        As for :func:`integrate`.
+    method : {"etdrk4", "rk4"}, optional
+        Integration method (:func:`integrate`).
 
     Returns
     -------
@@ -1079,18 +1301,19 @@ def taxi_runs(plant: GroundPlant, profiles, speed, duration=None, dt=1e-3, track
         length = min(min(p.length for p in ([q] if tracks == 1 else q)) for q in profiles)
         duration = (length + geometry.wheelbase) / V
     T = positive("duration", duration, "s")
-    dt = plant.check_step(dt)
+    dt = plant.check_step(dt, method)
     N = max(int(math.ceil(T / dt - 1e-9)), 1)
     th = np.arange(2 * N + 1) * dt / 2
     RR = [runway_inputs(plant, p, V * th, V, tracks) for p in profiles]
     R = np.stack([r for r, _ in RR], axis=1)
     RD = np.stack([rd for _, rd in RR], axis=1)
     y0 = np.zeros((len(profiles), 2 * plant.model.n))
-    Y = rk4(plant, y0, dt, R, engine=engine)
+    Y = integrate(plant, y0, dt, R, method=method, engine=engine)
     return ground_runs(plant, f"taxi at {V:g} m/s", th[::2], Y, R[::2], RD[::2], None)
 
 
-def taxi(plant: GroundPlant, profile, speed, duration=None, dt=1e-3, tracks=1) -> GroundRun:
+def taxi(plant: GroundPlant, profile, speed, duration=None, dt=1e-3, tracks=1,
+         method="etdrk4") -> GroundRun:
     """A nonlinear taxi run at constant speed (see :func:`taxi_runs`).
 
     Parameters
@@ -1103,9 +1326,11 @@ def taxi(plant: GroundPlant, profile, speed, duration=None, dt=1e-3, tracks=1) -
     duration : float, optional
         Run length (s); default until the last tyre passes the profile's end.
     dt : float, optional
-        RK4 step (s); default 1 ms.
+        Step (s); default 1 ms.
     tracks : {1, 2}, optional
         Number of runway tracks (-).
+    method : {"etdrk4", "rk4"}, optional
+        Integration method (:func:`integrate`).
 
     Returns
     -------
@@ -1120,11 +1345,11 @@ def taxi(plant: GroundPlant, profile, speed, duration=None, dt=1e-3, tracks=1) -
     >>> print(f"load factor {run.load_factor:.2f}, nose tyre airborne {run.airborne_time[0]:.3f} s")
     load factor 1.69, nose tyre airborne 0.036 s
     """
-    return taxi_runs(plant, [profile], speed, duration, dt, tracks)[0]
+    return taxi_runs(plant, [profile], speed, duration, dt, tracks, method=method)[0]
 
 
 def takeoff(plant: GroundPlant, profile, liftoff_speed, acceleration, start_speed=0.0, dt=1e-3,
-            tracks=1) -> GroundRun:
+            tracks=1, method="etdrk4") -> GroundRun:
     """A take-off run: constant acceleration to lift-off, lift growing with the speed squared.
 
     Parameters
@@ -1139,8 +1364,10 @@ def takeoff(plant: GroundPlant, profile, liftoff_speed, acceleration, start_spee
     start_speed : float, optional
         Speed at the start (m/s), >= 0; default 0 (from rest).
     dt : float, optional
-        RK4 step (s); default 1 ms.
+        Step (s); default 1 ms.
     tracks : {1, 2}, optional
+    method : {"etdrk4", "rk4"}, optional
+        Integration method (:func:`integrate`).
 
     Returns
     -------
@@ -1168,14 +1395,14 @@ def takeoff(plant: GroundPlant, profile, liftoff_speed, acceleration, start_spee
     if not Vlo > V0:
         raise ValueError(f"liftoff_speed = {Vlo:g} m/s must exceed start_speed = {V0:g} m/s")
     a = positive("acceleration", acceleration, "m/s^2")
-    dt = plant.check_step(dt)
+    dt = plant.check_step(dt, method)
     T = (Vlo - V0) / a
     N = max(int(math.ceil(T / dt - 1e-9)), 1)
     th = np.minimum(np.arange(2 * N + 1) * dt / 2, T)
     V = V0 + a * th
     R, RD = runway_inputs(plant, profile, V0 * th + a * th ** 2 / 2, V, tracks)
     lift = (V / Vlo) ** 2
-    Y = rk4(plant, np.zeros((1, 2 * plant.model.n)), dt, R[:, None], lift[:, None])
+    Y = integrate(plant, np.zeros((1, 2 * plant.model.n)), dt, R[:, None], lift[:, None], method=method)
     kind = f"take-off {V0:g} to {Vlo:g} m/s at {a:g} m/s^2"
     return ground_runs(plant, kind, th[::2], Y, R[::2, None], RD[::2, None], lift[::2, None])[0]
 

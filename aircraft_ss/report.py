@@ -656,7 +656,7 @@ def _section_nonlinear(w: _Writer) -> str:
         return ""
     model = w.subject.model
     plant = GroundPlant(model)
-    dt = 1e-3   # h |lambda|_max = 2.5 < 2.7 (RK4); peaks within 1e-4 of a 0.25 ms run
+    dt = 1e-3   # ETDRK4: the linear plant stepped exactly; peaks within 1e-3 of a 0.25 ms run
     runs = [landing(plant, vs, duration=0.6, dt=dt) for vs in (1.0, 2.0, 3.0)]
     gears = runs[0].gears
     head = ("| sink rate (m/s) | " + " | ".join(f"{g} strut (kN)" for g in gears)
@@ -683,13 +683,15 @@ def _section_nonlinear(w: _Writer) -> str:
         return (f"they part by more than {100 * c.tolerance:g} % at " + ", ".join(parts)
                 + f", and agree within it at the others of {', '.join(f'{a:g}' for a in c.amplitude)} {unit}")
 
+    active = _nonlinear_active(plant)
     w.text("nonlinear_gear.md", "\n".join([
         "# Nonlinear gear: landings and the limits of the linear model", "",
         "Landings (lift equal to weight, gear extended, tyres unloaded at touchdown):", "", *rows, "",
         "Taxi at 20 m/s over a 5 m 1-cosine bump, nonlinear against linear:", "",
         "```", bumps.text(), "```", "",
         "Landings, nonlinear against the linear `landing_impact`:", "",
-        "```", sinks.text(), "```", ""]))
+        "```", sinks.text(), "```", "",
+        active["caption"], "", *active["rows"], ""]))
     fig, axes = plt.subplots(1, 3, figsize=(14, 4))
     bumps.plot(ax=axes[0])
     axes[0].set_title("1-cosine bump at 20 m/s", fontsize="medium")
@@ -703,13 +705,43 @@ def _section_nonlinear(w: _Writer) -> str:
         "`aircraft_ss.nonlinear.GroundPlant`: oleo-pneumatic struts (NACA Report 1154: polytropic gas "
         "spring, orifice damping in v|v|, seal friction, stops), calibrated so that their small-signal "
         "stiffness and damping at the static load are the paper's, and tyres that lift off. "
-        f"RK4 at {dt * 1e3:g} ms, numpy or numba engine. Landings at 1-3 m/s "
+        f"ETDRK4 at {dt * 1e3:g} ms (the linear plant stepped exactly), numpy or numba engine. "
+        "Landings at 1-3 m/s "
         "(lift equal to weight; strokes with their margin to the bottoming stop; pilot station "
         f"against the +-0.4 g ({PILOT_LIMIT:.2f} m/s^2) rough-runway criterion):", "", *rows, "",
         f"Linear against nonlinear (peak dynamic strut load and pilot-station acceleration): over a "
         f"5 m 1-cosine bump at 20 m/s {limit(bumps, 'm')}; in landings {limit(sinks, 'm/s')}. "
         "Tables: [nonlinear_gear.md](nonlinear_gear.md).", "",
+        active["caption"], "", *active["rows"], "",
         "![nonlinear gear](nonlinear_gear.png)", ""])
+
+
+def _nonlinear_active(plant) -> dict:
+    """Skyhook, LQR and LQG closed around the nonlinear plant with actuator limits, as Markdown rows."""
+    from . import active, runway
+    from .groundcontrol import ActuatorLimits, compare_designs
+
+    model = plant.model
+    speed, duration, seed, limits = 10.0, 6.0, 8608, ActuatorLimits()
+    rough = runway.iso8608("C", speed * duration + 40.0, seed=seed)
+    designs = [active.skyhook_design(model), active.lqr_design(model), active.lqg_design(model)]
+    cmp = compare_designs(plant, designs, rough, speed, duration, limits=limits)
+    rows = ["| design | seat a_w nonlinear (m/s^2) | reduction | linear prediction (m/s^2) | reduction "
+            "| peak force (kN) | saturated (share of time) |", "|---|---:|---:|---:|---:|---:|---:|"]
+    for r in cmp.table():
+        if r["design"] == "passive":
+            rows.append(f"| passive | {r['a_w_nonlinear']:.3f} | | {r['a_w_linear']:.3f} | | | |")
+            continue
+        red_n = 1 - r["a_w_nonlinear"] / cmp.passive_nonlinear
+        red_l = 1 - r["a_w_linear"] / cmp.passive_linear
+        sat = f"{r['saturated']:.1%} (saturates)" if r["saturated"] > 0 else "0"
+        rows.append(f"| {r['design']} | {r['a_w_nonlinear']:.3f} | {red_n:.0%} | {r['a_w_linear']:.3f} "
+                    f"| {red_l:.0%} | {r['peak_force'] / 1e3:.1f} | {sat} |")
+    caption = (f"Active gear on the nonlinear plant (`groundcontrol.compare_designs`): ISO 8608 class C at "
+               f"{speed:g} m/s, {duration:g} s, seed {seed}, actuators saturating at "
+               f"{limits.force / 1e3:g} kN with a {limits.lag * 1e3:g} ms lag; the linear prediction is the "
+               "linear closed loop without limits. Seat `a_w` after 2 s settling:")
+    return {"caption": caption, "rows": rows}
 
 
 def _flexible_transmissibility_figure(model):

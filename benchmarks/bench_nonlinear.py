@@ -1,19 +1,20 @@
-"""Time the batched RK4 of aircraft_ss.nonlinear against scipy's solve_ivp.
+"""Time the batched fixed-step integrators of aircraft_ss.nonlinear against scipy's solve_ivp.
 
 Run from the repository root::
 
     python benchmarks/bench_nonlinear.py [--duration 60] [--reference 3] [--batch 16]
 
 Case: the paper model on its nonlinear gears taxiing at 20 m/s over an
-ISO 8608 class C runway (seed 1), RK4 at a fixed step of 1 ms (and 0.5 ms):
+ISO 8608 class C runway (seed 1), ETDRK4 (the default) and RK4 at a fixed
+step of 1 ms (and 0.5 ms):
 
-- one run with the compiled kernel (numba, the ``[fast]`` extra), if installed;
+- one run with the compiled kernels (numba, the ``[fast]`` extra), if installed;
 - one run and a batch of ``--batch`` runs (different seeds) with the numpy engine;
 - ``scipy.integrate.solve_ivp`` (RK45, rtol 1e-8, atol 1e-12) on the same
   right-hand side over the first ``--reference`` seconds (it is slow), and
-  RK4 over the same seconds for the agreement (largest difference of each
-  output over its peak: strut and tyre loads, strokes, pilot-station
-  acceleration).
+  each method over the same seconds for the agreement (largest difference
+  of each output over its peak: strut and tyre loads, strokes,
+  pilot-station acceleration).
 
 Ratios are of wall time per simulated second (best of ``--repeats``). The
 machine's load changes the absolute times, not much the ratios.
@@ -25,7 +26,8 @@ import time
 import numpy as np
 
 from aircraft_ss import paper_model, runway
-from aircraft_ss.nonlinear import GroundPlant, rk4, runway_inputs, taxi_reference
+from aircraft_ss._groundkernel import compiled
+from aircraft_ss.nonlinear import GroundPlant, integrate, runway_inputs, taxi_reference
 
 
 def best(fun, repeats):
@@ -50,10 +52,10 @@ def agreement(plant, profile, speed, Y, t):
     R, RD = runway_inputs(plant, profile, speed * t, speed)
     pv = plant.model.point_vector(plant.model.topology.occupant().point)
     out = {}
-    for name, Z in (("rk4", Y), ("ref", ref)):
+    for name, Z in (("run", Y), ("ref", ref)):
         xdd, q = plant.accelerations(Z, R, RD)
         out[name] = {"strut load": q[4], "tyre load": q[5], "stroke": q[0], "pilot acc": xdd @ pv}
-    return {k: float(np.abs(out["rk4"][k] - out["ref"][k]).max() / np.abs(out["ref"][k]).max())
+    return {k: float(np.abs(out["run"][k] - out["ref"][k]).max() / np.abs(out["ref"][k]).max())
             for k in out["ref"]}
 
 
@@ -69,37 +71,42 @@ def main():
     length = speed * args.duration + 20.0
     profiles = [runway.iso8608("C", length, seed=s) for s in range(1, args.batch + 1)]
     rows = []
-    for dt in (1e-3, 5e-4):
-        th, R, _ = inputs(plant, profiles[0], speed, args.duration, dt)
-        y0 = np.zeros((1, 2 * plant.model.n))
-        from aircraft_ss._groundkernel import compiled
-
-        if compiled() is not None:
-            rk4(plant, y0, dt, R[:41], engine="numba")  # compile (cached)
-            t_nb, _ = best(lambda y0=y0, dt=dt, R=R: rk4(plant, y0, dt, R, engine="numba"), args.repeats)
-            rows.append((f"RK4 numba, 1 run, dt {dt * 1e3:g} ms", t_nb, 1))
-        t_np, _ = best(lambda y0=y0, dt=dt, R=R: rk4(plant, y0, dt, R, engine="numpy"), args.repeats)
-        rows.append((f"RK4 numpy, 1 run, dt {dt * 1e3:g} ms", t_np, 1))
-        RB = np.stack([inputs(plant, p, speed, args.duration, dt)[1][:, 0] for p in profiles], axis=1)
-        t_b, _ = best(lambda dt=dt, RB=RB: rk4(plant, np.zeros((args.batch, 2 * plant.model.n)), dt, RB,
-                                              engine="numpy"), args.repeats)
-        rows.append((f"RK4 numpy, {args.batch} runs, dt {dt * 1e3:g} ms", t_b, args.batch))
+    n2 = 2 * plant.model.n
+    for method in ("etdrk4", "rk4"):
+        for dt in (1e-3, 5e-4):
+            th, R, _ = inputs(plant, profiles[0], speed, args.duration, dt)
+            y0 = np.zeros((1, n2))
+            if compiled(method) is not None:
+                integrate(plant, y0, dt, R[:41], method=method, engine="numba")  # compile (cached)
+                t_nb, _ = best(lambda y0=y0, dt=dt, R=R, m=method: integrate(
+                    plant, y0, dt, R, method=m, engine="numba"), args.repeats)
+                rows.append((f"{method} numba, 1 run, dt {dt * 1e3:g} ms", t_nb, 1))
+            if dt < 1e-3:
+                continue
+            t_np, _ = best(lambda y0=y0, dt=dt, R=R, m=method: integrate(
+                plant, y0, dt, R, method=m, engine="numpy"), args.repeats)
+            rows.append((f"{method} numpy, 1 run, dt {dt * 1e3:g} ms", t_np, 1))
+            RB = np.stack([inputs(plant, p, speed, args.duration, dt)[1][:, 0] for p in profiles], axis=1)
+            t_b, _ = best(lambda dt=dt, RB=RB, m=method: integrate(
+                plant, np.zeros((args.batch, n2)), dt, RB, method=m, engine="numpy"), args.repeats)
+            rows.append((f"{method} numpy, {args.batch} runs, dt {dt * 1e3:g} ms", t_b, args.batch))
     tr = np.arange(int(round(args.reference / 1e-3)) + 1) * 1e-3
     t_ref, _ = best(lambda: taxi_reference(plant, profiles[0], speed, tr), 1)
     per_ref = t_ref / args.reference
-    print(f"taxi, ISO 8608 class C, {speed:g} m/s; RK4 over {args.duration:g} s, "
+    print(f"taxi, ISO 8608 class C, {speed:g} m/s; runs over {args.duration:g} s, "
           f"solve_ivp (RK45, rtol 1e-8) over {args.reference:g} s: {t_ref:.2f} s")
-    print(f"{'case':<34}{'wall s':>9}{'s per run':>11}{'per sim. s':>12}{'x solve_ivp':>13}")
+    print(f"{'case':<38}{'wall s':>9}{'s per run':>11}{'per sim. s':>12}{'x solve_ivp':>13}")
     for name, t, runs in rows:
         per = t / runs / args.duration
-        print(f"{name:<34}{t:>9.3f}{t / runs:>11.3f}{per:>12.4f}{per_ref / per:>13.1f}")
-    for dt in (1e-3, 5e-4):
-        th, R, _ = inputs(plant, profiles[0], speed, args.reference, dt)
-        Y = rk4(plant, np.zeros((1, 2 * plant.model.n)), dt, R)[:, 0]
-        k = int(round(1e-3 / dt))
-        err = agreement(plant, profiles[0], speed, Y[::k], tr)
-        print(f"agreement with solve_ivp, dt {dt * 1e3:g} ms (max difference / peak): "
-              + ", ".join(f"{k} {v:.1e}" for k, v in err.items()))
+        print(f"{name:<38}{t:>9.3f}{t / runs:>11.3f}{per:>12.4f}{per_ref / per:>13.1f}")
+    for method in ("etdrk4", "rk4"):
+        for dt in (1e-3, 5e-4):
+            th, R, _ = inputs(plant, profiles[0], speed, args.reference, dt)
+            Y = integrate(plant, np.zeros((1, n2)), dt, R, method=method)[:, 0]
+            k = int(round(1e-3 / dt))
+            err = agreement(plant, profiles[0], speed, Y[::k], tr)
+            print(f"agreement with solve_ivp, {method}, dt {dt * 1e3:g} ms (max difference / peak): "
+                  + ", ".join(f"{k} {v:.1e}" for k, v in err.items()))
 
 
 if __name__ == "__main__":

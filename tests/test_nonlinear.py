@@ -204,20 +204,70 @@ def test_takeoff_lifts_the_weight_off_the_gear(plant):
 
 def test_a_step_too_coarse_is_refused(plant):
     bump = runway.one_minus_cosine(0.01, 5.0, total_length=20.0)
-    with pytest.raises(ValueError, match="too coarse for the stiffest mode"):
+    # ETDRK4 steps the linear plant exactly: only the stops and tyres of the gear laws limit it
+    with pytest.raises(ValueError, match="too coarse for the stiffest mode of the gear laws"):
         taxi(plant, bump, 20.0, dt=5e-3)
+    # RK4 is limited by the strut-damping pole near -2500 1/s
+    lam = plant.stiffest_rate("rk4")
+    assert 2000 < lam < 3000 and plant.stiffest_rate("etdrk4") < lam / 2
+    with pytest.raises(ValueError, match="too coarse for the stiffest mode"):
+        taxi(plant, bump, 20.0, dt=1.5e-3, method="rk4")
+    taxi(plant, bump, 20.0, dt=1.5e-3)  # fine for ETDRK4
+    with pytest.raises(ValueError, match="method must be one of 'etdrk4', 'rk4'"):
+        taxi(plant, bump, 20.0, method="euler")
 
 
-def test_rk4_agrees_with_solve_ivp(plant):
-    bump = runway.one_minus_cosine(0.05, 5.0, total_length=30.0)
-    run = taxi(plant, bump, 20.0, duration=0.8, dt=5e-4)  # the mains lift off at 0.6 s
-    ref = taxi_reference(plant, bump, 20.0, run.time[::2])
-    xdd, q = plant.accelerations(ref, *runway_inputs(plant, bump, 20.0 * run.time[::2], 20.0))
+def _agreement(plant, profile, run, every):
+    """Largest difference over peak of strut and tyre loads, strokes, pilot acceleration."""
+    t = run.time[::every]
+    ref = taxi_reference(plant, profile, 20.0, t)
+    xdd, q = plant.accelerations(ref, *runway_inputs(plant, profile, 20.0 * t, 20.0))
     pv = plant.model.point_vector(plant.model.topology.occupant().point)
-    for got, want in ((run.strut_force[:, ::2], q[4].T), (run.tyre_force[:, ::2], q[5].T),
-                      (run.stroke[:, ::2], q[0].T), (run.pilot_acceleration[::2], xdd @ pv)):
-        assert np.abs(got - want).max() <= 1e-4 * np.abs(want).max()
+    return np.array([np.abs(got - want).max() / np.abs(want).max() for got, want in (
+        (run.strut_force[:, ::every], q[4].T), (run.tyre_force[:, ::every], q[5].T),
+        (run.stroke[:, ::every], q[0].T), (run.pilot_acceleration[::every], xdd @ pv))])
+
+
+@pytest.mark.parametrize("method, dt, tol", [("etdrk4", 5e-4, 1e-4), ("rk4", 5e-4, 1e-4),
+                                             ("etdrk4", 1e-3, 5e-4)])
+def test_integrators_agree_with_solve_ivp_through_lift_off(plant, method, dt, tol):
+    bump = runway.one_minus_cosine(0.05, 5.0, total_length=30.0)
+    run = taxi(plant, bump, 20.0, duration=0.8, dt=dt, method=method)  # the mains lift off at 0.6 s
+    assert _agreement(plant, bump, run, int(round(1e-3 / dt))).max() <= tol
     assert np.all(run.airborne_time > 0)
+
+
+def test_etdrk4_at_1ms_agrees_with_solve_ivp_on_a_rough_runway(plant):
+    # ISO 8608 class C at 20 m/s, the tyres in contact: the linear strut-damping pole
+    # (-2500 1/s) stepped exactly, ETDRK4 holds 1e-4 of every peak at 1 ms where RK4 misses
+    rough = runway.iso8608("C", 40.0, seed=1)
+    etd = taxi(plant, rough, 20.0, duration=1.0, dt=1e-3)
+    classic = taxi(plant, rough, 20.0, duration=1.0, dt=1e-3, method="rk4")
+    err_etd, err_rk4 = _agreement(plant, rough, etd, 1), _agreement(plant, rough, classic, 1)
+    assert err_etd.max() <= 1e-4
+    assert err_rk4[0] > 10 * err_etd[0]  # the strut load, where the stiff pole shows
+
+
+def test_etdrk4_is_exact_on_the_linear_part(plant):
+    # a tiny runway input leaves the remainder negligible, so ETDRK4 at 2 ms (beyond RK4's
+    # stability limit of about 1.1 ms) is the exact first-order-hold discretisation of
+    # the linear plant (the heights linear between half steps)
+    import scipy.signal
+
+    from aircraft_ss.nonlinear import etd_matrices, integrate
+
+    J, Jr, Jd, _ = etd_matrices(plant)
+    assert np.abs(Jd).max() <= 1e-6 * np.abs(Jr).max()  # in contact the runway rate cancels
+    dt, N = 2e-3, 200
+    t = np.arange(2 * N + 1) * dt / 2
+    R = np.zeros((2 * N + 1, 1, 3))
+    R[:, 0, 0] = 1e-7 * np.sin(2 * np.pi * 7.0 * t)
+    Y = integrate(plant, np.zeros((1, 22)), dt, R)[:, 0]
+    sysd = scipy.signal.cont2discrete((J[0], Jr[0], np.eye(22), np.zeros((22, 3))), dt / 2, method="foh")
+    _, ref, _ = scipy.signal.dlsim(sysd, R[:, 0])  # its outputs are the states (its own are shifted)
+    W = Y.copy()
+    W[:, 11:] -= R[::2, 0] @ plant.F.T  # true rates back to the integrator's states
+    assert np.abs(W - ref[::2]).max() <= 1e-6 * np.abs(ref).max()
 
 
 def test_batched_runs_equal_single_runs(plant):
@@ -238,18 +288,23 @@ def test_monte_carlo_in_a_process_pool_equals_serial(plant):
     assert serial.load_factor.shape == (4,) and "runs" in serial.text()
 
 
-def test_compiled_kernel_equals_numpy(plant):
+@pytest.mark.parametrize("method", ["etdrk4", "rk4"])
+@pytest.mark.parametrize("actuated", [False, True])
+def test_compiled_kernel_equals_numpy(plant, method, actuated):
     pytest.importorskip("numba")
-    from aircraft_ss.nonlinear import rk4
+    from aircraft_ss.nonlinear import integrate
 
     N, B = 400, 2
-    R = np.random.default_rng(3).normal(0.0, 2e-3, (2 * N + 1, B, 3))
+    rng = np.random.default_rng(3)
+    R = rng.normal(0.0, 2e-3, (2 * N + 1, B, 3))
     lift = np.linspace(0.0, 0.5, 2 * N + 1)[:, None] * np.ones(B)
-    a = rk4(plant, np.zeros((B, 22)), 5e-4, R, lift, engine="numpy")
-    b = rk4(plant, np.zeros((B, 22)), 5e-4, R, lift, engine="numba")
+    U = rng.normal(0.0, 5e3, (2 * N + 1, B, 3)) if actuated else None
+    a = integrate(plant, np.zeros((B, 22)), 5e-4, R, lift, U, method=method, engine="numpy")
+    b = integrate(plant, np.zeros((B, 22)), 5e-4, R, lift, U, method=method, engine="numba")
+    assert np.isfinite(b).all()
     assert np.abs(a - b).max(axis=(0, 1)).max() <= 1e-10 * np.abs(a).max()
     with pytest.raises(ValueError, match="engine must be"):
-        rk4(plant, np.zeros((B, 22)), 5e-4, R, engine="fortran")
+        integrate(plant, np.zeros((B, 22)), 5e-4, R, engine="fortran")
 
 
 def test_linear_validity_limit(plant):
@@ -312,8 +367,8 @@ def test_parameter_sets_stacked_in_one_batch_equal_separate_runs(model):
     bump = runway.one_minus_cosine(0.05, 5.0, total_length=15.0)
     both = taxi_runs(stack_plants(plants), [bump, bump], 20.0, dt=5e-4)
     for p, run in zip(plants, both):
-        alone = taxi(p, bump, 20.0, dt=5e-4)
-        np.testing.assert_allclose(run.strut_force, alone.strut_force, rtol=1e-10)
+        alone = taxi(p, bump, 20.0, dt=5e-4)  # the compiled kernel where numba is installed
+        assert np.abs(run.strut_force - alone.strut_force).max() <= 1e-9 * alone.peak_strut_load.max()
         np.testing.assert_allclose(run.stroke_limit, alone.stroke_limit, rtol=1e-15)
     assert not np.allclose(both[0].stroke, both[1].stroke)  # the parameter sets differ
     with pytest.raises(ValueError, match="holds 2 parameter sets"):
