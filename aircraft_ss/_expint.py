@@ -19,6 +19,8 @@ stability nor accuracy; only the remainder's own stiffness does.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import scipy.linalg
 
@@ -185,4 +187,179 @@ class ETDRK4:
             Y = (mul(Y, E) + mul(F1, E2) + F2 + mul(Nu, f1) + mul(2 * (Na + Nb), f2)
                  + mul(Nc, f3))
             out[k + 1] = Y
+        return out
+
+
+def _mm(A, M):
+    """``A @ M`` for a stack ``A`` (..., p) and a matrix ``M`` (p, q), as one 2-D product (speed)."""
+    return (A.reshape(-1, A.shape[-1]) @ M).reshape(A.shape[:-1] + M.shape[-1:])
+
+
+def _lagrange_monomials(nodes):
+    """Coefficients ``a[j, p]`` of the Lagrange basis ``l_j(s) = sum_p a[j, p] s^p`` on ``nodes``."""
+    V = np.vander(np.asarray(nodes, dtype=float), increasing=True)  # V[i, p] = nodes[i]^p
+    return np.linalg.inv(V).T  # l_j(nodes[i]) = delta_ij
+
+
+class Waveform:
+    """Exponential waveform relaxation: the split of :class:`ETDRK4`, the remainder iterated.
+
+    Over a window of steps the remainder ``n`` is taken from the previous
+    sweep at every half step of the window and interpolated, over each step,
+    by the cubic through the half steps ``-1/2, 0, 1/2, 1`` (fourth order);
+    the linear part and the runway forcing are integrated exactly, as in
+    :class:`ETDRK4`. The states this gives (at the steps, and from them at
+    the half steps) update ``n``, until a sweep changes no state by more
+    than ``tol`` of its largest value: the result is then the fixed point of
+    an implicit fourth-order exponential quadrature. Each sweep is a
+    handful of vectorised operations over every step of the window (the
+    linear recursion runs mode by mode through :func:`scipy.signal.lfilter`),
+    so an integrator bound by the interpreter's per-step cost gains about
+    the window length. A window whose sweeps stop contracting (a tyre
+    leaving the ground, a stop engaging: the remainder is then as stiff as
+    the plant) is stepped by :class:`ETDRK4` instead; ``fallbacks`` counts
+    them.
+
+    Parameters
+    ----------
+    J, Jr, Jd, dt, BN
+        As for :class:`ETDRK4`, one parameter set (``J`` of shape (m, m)).
+    window : int, optional
+        Steps per window (>= 2); default 2000.
+    tol : float, optional
+        Convergence of the sweeps (relative to each state's largest value in
+        the window, or to 1e-6 of the largest of all); default 1e-7, well
+        below the method's own error.
+    max_sweeps : int, optional
+        Sweeps before a window is halved; default 30.
+    smallest : int, optional
+        A window that does not converge is halved down to this many steps,
+        and then stepped by ETDRK4; default 64.
+    """
+
+    #: interpolation nodes of the remainder over a step, in steps: centred, and at the run's start
+    NODES = {"centre": (-0.5, 0.0, 0.5, 1.0), "first": (0.0, 0.5, 1.0, 1.5)}
+
+    def __init__(self, J, Jr, Jd, dt, BN=None, window=2000, tol=1e-7, max_sweeps=30, smallest=64):
+        J, Jr, Jd = (np.asarray(a, dtype=float) for a in (J, Jr, Jd))
+        if J.ndim == 3:
+            if J.shape[0] != 1:
+                raise ValueError("the waveform method runs one parameter set")
+            J, Jr, Jd = J[0], Jr[0], Jd[0]
+        BN = np.eye(J.shape[0]) if BN is None else np.asarray(BN, dtype=float)
+        if window < 2:
+            raise ValueError(f"window must be at least 2 steps, got {window!r}")
+        self.etd = ETDRK4(J, Jr, Jd, dt, BN)
+        h = float(dt)
+        full, half = phi_functions(J, h, kmax=4), phi_functions(J, h / 2, kmax=4)
+        # over the step: int_0^h e^{J (h - s)} (s/h)^p ds = h p! phi_{p+1}(h J); over its first
+        # half, with s = (h/2) u: (h/2) 2^-p p! phi_{p+1}(h J / 2)
+        mono_full = [h * math.factorial(p) * full[p + 1] @ BN for p in range(4)]
+        mono_half = [h / 2 * 0.5 ** p * math.factorial(p) * half[p + 1] @ BN for p in range(4)]
+        self.weights = {}  # per stencil: (offset in half steps, weights over the step | its first half)
+        for name, nodes in self.NODES.items():
+            a = _lagrange_monomials(nodes)
+            self.weights[name] = [
+                (int(round(2 * c)), np.ascontiguousarray(np.hstack([
+                    sum(a[j, p] * mono[p] for p in range(4)).T for mono in (mono_full, mono_half)])))
+                for j, c in enumerate(nodes)]
+        d, P = np.linalg.eig(self.etd.E)  # rows: y_{k+1} = y_k E (E stored transposed)
+        # a real E has its complex modes in conjugate pairs: filter one of each, count it twice
+        keep = d.imag >= 0
+        self.modes, self.P = d[keep], P[:, keep]
+        self.Pinv = np.linalg.inv(P)[keep] * np.where(d[keep].imag > 0, 2.0, 1.0)[:, None]
+        self.window, self.tol, self.max_sweeps = int(window), float(tol), int(max_sweeps)
+        self.smallest = max(int(smallest), 2)
+        self.fallbacks = 0
+
+    def _linear(self, y0, G):
+        """States ``y_1 .. y_W`` of ``y_{k+1} = y_k E + G_k`` from ``y0`` (B, m); ``G`` (W, B, m)."""
+        import scipy.signal
+
+        H = _mm(G, self.P)
+        Z0 = y0 @ self.P
+        out = np.empty(H.shape, dtype=complex)
+        for j, d in enumerate(self.modes):
+            out[..., j] = scipy.signal.lfilter([1.0], [1.0, -d], H[..., j], axis=0,
+                                               zi=(d * Z0[:, j])[None])[0]
+        return _mm(out, self.Pinv).real
+
+    def _quadrature(self, nh, nprev):
+        """The remainder's integrals over every step and over its first half, (W, B, 2m).
+
+        ``nh`` holds ``n`` at the window's half steps ``0 .. 2W``; ``nprev`` at
+        the half step before (None at the run's start).
+        """
+        W = (nh.shape[0] - 1) // 2
+        ext = np.concatenate([(nh[0] if nprev is None else nprev)[None], nh])  # ext[j + 1] = n_{j/2}
+        k = np.arange(W)
+        if nprev is None:  # the run's first step: a forward stencil; the centred one after it
+            G = np.zeros((W,) + nh.shape[1:-1] + (self.weights["first"][0][1].shape[1],))
+            for c, Wc in self.weights["first"]:
+                G[0] += _mm(ext[1 + c], Wc)
+            for c, Wc in self.weights["centre"]:
+                G[1:] += _mm(ext[2 * k[1:] + 1 + c], Wc)
+            return G
+        G = 0.0
+        for c, Wc in self.weights["centre"]:
+            G = G + _mm(ext[2 * k + 1 + c], Wc)
+        return G
+
+    def run(self, remainder, Y0, R, RD, N):
+        """As :meth:`ETDRK4.run`; ``remainder`` also takes integer arrays ``i, k`` (many steps at once)."""
+        etd = self.etd
+        gd = _mm(RD, etd.Hc)  # the runway forcing of every step and half step, exact (as in ETDRK4)
+        F1 = _mm(R[:-1:2], etd.Ha) + _mm(R[1::2], etd.Hb) + gd
+        Fr = _mm(F1, etd.E2) + _mm(R[1::2], etd.Ha) + _mm(R[2::2], etd.Hb) + gd
+
+        def n_at(Yh, k0):  # the remainder at half steps 2 k0 .. 2 k0 + len(Yh) - 1
+            i = np.arange(2 * k0, 2 * k0 + Yh.shape[0])
+            return remainder(Yh, i, np.minimum(i // 2, N - 1))
+
+        def shifted(k0):
+            return lambda Y, i, k: remainder(Y, i + 2 * k0, k + k0)
+
+        m = Y0.shape[-1]
+        out = np.empty((N + 1,) + Y0.shape)
+        out[0] = Y0
+        nprev = None
+        k0, W = 0, self.window
+        while k0 < N:
+            W = min(W, N - k0)
+            y0 = out[k0]
+            Yh = np.broadcast_to(y0, (2 * W + 1,) + y0.shape).copy()  # first guess: the state held,
+            nh = n_at(Yh, k0) if nprev is None else np.broadcast_to(nprev, (2 * W + 1,) + nprev.shape)
+            # or the remainder held from the window before
+            converged, last = False, np.inf
+            for sweep in range(self.max_sweeps):
+                Q = self._quadrature(nh, nprev)
+                Y = np.concatenate([y0[None], self._linear(y0, Fr[k0:k0 + W] + Q[..., :m])])
+                mid = _mm(Y[:-1], etd.E2) + F1[k0:k0 + W] + Q[..., m:]
+                new = np.empty_like(Yh)
+                new[::2], new[1::2] = Y, mid
+                change = np.abs(new - Yh).max(axis=(0, 1))
+                size = np.abs(new).max(axis=(0, 1))
+                # states below 1e-6 of the largest count against that (a motion the run hardly excites)
+                rel = float((change / np.maximum(size, 1e-6 * size.max() + 1e-300)).max())
+                Yh = new
+                nh = n_at(Yh, k0)
+                if rel <= self.tol:
+                    converged = True
+                    break
+                if sweep >= 3 and rel > 0.7 * last:  # stopped contracting
+                    break
+                last = rel
+            if converged:
+                out[k0 + 1:k0 + W + 1] = Yh[2::2]
+                nprev = nh[-2]
+            elif W > self.smallest:  # try the first half alone
+                W = max(W // 2, self.smallest)
+                continue
+            else:  # a short window that will not converge: ETDRK4 steps it
+                self.fallbacks += 1
+                out[k0 + 1:k0 + W + 1] = etd.run(shifted(k0), y0, R[2 * k0:2 * (k0 + W) + 1],
+                                                 RD[k0:k0 + W], W)[1:]
+                nprev = None  # no half step before the next window: its first step looks forward
+            k0 += W
+            W = self.window
         return out

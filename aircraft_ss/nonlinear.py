@@ -428,7 +428,7 @@ class GroundPlant:
 
         Parameters
         ----------
-        method : {"rk4", "etdrk4"}, optional
+        method : {"rk4", "etdrk4", "waveform"}, optional
             ``"rk4"``: the larger of the linear plant's fastest eigenvalue
             magnitude and that of the plant with every stop engaged (strut
             stiffness raised by the stop stiffness). ``"etdrk4"`` integrates
@@ -444,12 +444,12 @@ class GroundPlant:
         n = self.model.n
         stops = np.atleast_2d(self._p["stop_stiffness"]).max(axis=0)  # stiffest of stacked sets
         dK = sum(k * np.outer(u, u) for k, u in zip(stops, self.U_s))
-        if method == "etdrk4":
+        if method in ("etdrk4", "waveform"):
             dK = dK + sum(k * np.outer(u, u) for k, u in zip(self._kt, self.U_t))
             w = scipy.linalg.eigh(dK, self.model.M, eigvals_only=True)
             return float(np.sqrt(max(w.max(), 0.0)))
         if method != "rk4":
-            raise ValueError(f"method must be one of 'etdrk4', 'rk4', got {method!r}")
+            raise ValueError(f"method must be one of 'etdrk4', 'rk4', 'waveform', got {method!r}")
         lam = np.abs(np.linalg.eigvals(self.model.to_statespace().A)).max()
         K = self.model.K + dK
         A = np.block([[np.zeros((n, n)), np.eye(n)], [-self.Minv @ K, -self.Minv @ self.model.C]])
@@ -462,7 +462,7 @@ class GroundPlant:
         ----------
         dt : float
             Step (s), > 0.
-        method : {"rk4", "etdrk4"}, optional
+        method : {"rk4", "etdrk4", "waveform"}, optional
             See :meth:`stiffest_rate`.
 
         Returns
@@ -656,7 +656,9 @@ def remainder_function(plant: GroundPlant, R, RD, lift=None, U=None):
     Returns
     -------
     callable
-        ``remainder(Y, i, k)`` -> (B, 2 n_gears + 1 + n_act): each strut's and
+        ``remainder(Y, i, k)`` -> (..., B, 2 n_gears + 1 + n_act), for states
+        ``Y`` (..., B, 2n) at half steps ``i`` of steps ``k`` (integers, or
+        integer arrays of the leading shape): each strut's and
         each tyre's force less its linearisation at the static equilibrium
         (N), the lift over weight (-) and the actuator forces (N). With
         :func:`etd_matrices`, ``rate(Y) = J Y + J_r r + J_d rd + BN
@@ -672,18 +674,26 @@ def remainder_function(plant: GroundPlant, R, RD, lift=None, U=None):
     eq = np.concatenate([s_eq, np.broadcast_to(plant.d_eq, s_eq.shape)], axis=-1)
     F0, Kq, Cq = _gear_linearisation(plant)
     strut, tyre = plant.strut_forces, plant.tyre_forces
-    B = R.shape[1]
     L = np.zeros(R.shape[:2]) if lift is None else np.broadcast_to(np.asarray(lift, dtype=float), R.shape[:2])
     Uh = np.zeros(R.shape[:2] + (na,)) if U is None else U
     extra = np.concatenate([L[..., None], Uh], axis=-1)
 
+    flat = not getattr(plant, "stacked", 0)  # many steps at once: one 2-D product each (speed)
+
     def remainder(Y, i, k):
-        X, V = Y[:, :n], Y[:, n:] + R[i] @ FT
-        q = eq - (X @ Ux - R[i] @ GT)  # strokes and tyre compressions
-        qd = RD[k] @ GT - V @ Ux
-        F = np.concatenate([strut(q[:, :g], qd[:, :g]), tyre(q[:, g:], qd[:, g:])], axis=-1)
-        return np.concatenate([F - (F0 + Kq * (q - eq) + Cq * qd), np.broadcast_to(extra[i], (B, extra.shape[-1]))],
-                              axis=-1)
+        lead = Y.shape[:-1]
+        if flat and len(lead) > 1:
+            r, rd = R[i].reshape(-1, R.shape[-1]), RD[k].reshape(-1, RD.shape[-1])
+            Yf = Y.reshape(-1, Y.shape[-1])
+            return _remainder(Yf, r, rd, extra[i].reshape(-1, extra.shape[-1])).reshape(lead + (-1,))
+        return _remainder(Y, R[i], RD[k], np.broadcast_to(extra[i], lead + extra.shape[-1:]))
+
+    def _remainder(Y, r, rd, ex):
+        X, V = Y[..., :n], Y[..., n:] + r @ FT
+        q = eq - (X @ Ux - r @ GT)  # strokes and tyre compressions
+        qd = rd @ GT - V @ Ux
+        F = np.concatenate([strut(q[..., :g], qd[..., :g]), tyre(q[..., g:], qd[..., g:])], axis=-1)
+        return np.concatenate([F - (F0 + Kq * (q - eq) + Cq * qd), ex], axis=-1)
 
     return remainder
 
@@ -739,7 +749,7 @@ def etd_matrices(plant: GroundPlant):
 
 
 #: Integration methods of :func:`integrate`.
-METHODS = ("etdrk4", "rk4")
+METHODS = ("etdrk4", "rk4", "waveform")
 
 
 def integrate(plant: GroundPlant, y0, dt, R, lift=None, U=None, method="etdrk4", engine="auto"):
@@ -761,19 +771,26 @@ def integrate(plant: GroundPlant, y0, dt, R, lift=None, U=None, method="etdrk4",
         Lift over weight (-) at the half steps; default none.
     U : ndarray, shape (2N + 1, B, n_act), optional
         Actuator forces (N) at the half steps; default none.
-    method : {"etdrk4", "rk4"}, optional
+    method : {"etdrk4", "rk4", "waveform"}, optional
         ``"etdrk4"`` (default): fourth-order exponential time differencing
         (Cox and Matthews, 2002) about the static equilibrium; the linear
         part of the plant (its stiff strut-damping poles included) and the
         runway forcing, linear between half steps, are integrated exactly,
         the nonlinear remainder of the gear laws to fourth order.
         ``"rk4"``: the classical Runge-Kutta method, whose step the plant's
-        fastest linear pole limits.
+        fastest linear pole limits. ``"waveform"``: the split of ETDRK4,
+        with the remainder iterated over windows of 2000 steps to the fixed
+        point of a fourth-order exponential quadrature, each sweep
+        vectorised over the window (numpy only, one parameter set; about
+        ten times faster than ETDRK4 on numpy for a taxi run, agreeing with
+        it to about 1e-5 of the peaks). Windows whose sweeps stop
+        converging (a tyre leaving the ground, a stop engaging) are halved
+        down to 64 steps and then stepped by ETDRK4.
     engine : {"auto", "numpy", "numba"}, optional
         ``"numpy"``: vectorised over the runs; ``"numba"``: a compiled
-        kernel (needs the optional numba, the ``[fast]`` extra); ``"auto"``
-        (default): numba where installed, else numpy. Both give the same
-        result to rounding.
+        kernel of ETDRK4 or RK4 (needs the optional numba, the ``[fast]``
+        extra); ``"auto"`` (default): numba where installed, else numpy.
+        Both give the same result to rounding.
 
     Returns
     -------
@@ -804,7 +821,9 @@ def integrate(plant: GroundPlant, y0, dt, R, lift=None, U=None, method="etdrk4",
         raise ValueError(f"the stacked plant holds {stacked} parameter sets, the batch {y0.shape[0]} runs")
     if engine == "numba" and stacked:
         raise ValueError("engine='numba' runs one parameter set; use engine='numpy' for stacked plants")
-    if engine != "numpy" and not stacked:
+    if method == "waveform" and (stacked or engine == "numba"):
+        raise ValueError("method='waveform' runs one parameter set with the numpy engine")
+    if engine != "numpy" and not stacked and method != "waveform":
         from ._groundkernel import compiled
 
         kernel = compiled(method)
@@ -817,6 +836,13 @@ def integrate(plant: GroundPlant, y0, dt, R, lift=None, U=None, method="etdrk4",
     Y0 = np.concatenate([y0[:, :n], y0[:, n:] - R[0] @ FT], axis=-1)
     if method == "etdrk4":
         Y = _stepper(plant, dt).run(remainder_function(plant, R, RD, lift, U), Y0, R, RD, N)
+    elif method == "waveform":  # run by run: each converges on its own windows
+        wave = _stepper(plant, dt, method)
+        L = None if lift is None else np.broadcast_to(np.asarray(lift, dtype=float), R.shape[:2])
+        Y = np.concatenate([wave.run(remainder_function(
+            plant, R[:, b:b + 1], RD[:, b:b + 1], None if L is None else L[:, b:b + 1],
+            None if U is None else U[:, b:b + 1]), Y0[b:b + 1], R[:, b:b + 1], RD[:, b:b + 1], N)
+            for b in range(Y0.shape[0])], axis=1)
     else:
         Y = np.empty((N + 1,) + y0.shape)
         Y[0] = Yk = Y0
@@ -833,15 +859,15 @@ def integrate(plant: GroundPlant, y0, dt, R, lift=None, U=None, method="etdrk4",
     return Y
 
 
-def _stepper(plant: GroundPlant, dt):
-    """The ETDRK4 step matrices of ``plant`` at step ``dt`` (cached per step)."""
-    from ._expint import ETDRK4
+def _stepper(plant: GroundPlant, dt, method="etdrk4"):
+    """The ETDRK4 (or waveform) step matrices of ``plant`` at step ``dt`` (cached per step)."""
+    from ._expint import ETDRK4, Waveform
 
     cache = plant.__dict__.setdefault("_steppers", {})
-    if dt not in cache:
+    if (method, dt) not in cache:
         J, Jr, Jd, BN = etd_matrices(plant)
-        cache[dt] = ETDRK4(J, Jr, Jd, dt, BN)
-    return cache[dt]
+        cache[method, dt] = (Waveform if method == "waveform" else ETDRK4)(J, Jr, Jd, dt, BN)
+    return cache[method, dt]
 
 
 def rk4(plant: GroundPlant, y0, dt, R, lift=None, U=None, engine="auto"):
@@ -1170,7 +1196,7 @@ def landing(plant: GroundPlant, sink_rate, duration=1.5, dt=2.5e-4, method="etdr
         Length of the run (s); default 1.5.
     dt : float, optional
         Step (s); default 0.25 ms.
-    method : {"etdrk4", "rk4"}, optional
+    method : {"etdrk4", "rk4", "waveform"}, optional
         Integration method (:func:`integrate`).
 
     Returns
@@ -1282,7 +1308,7 @@ def taxi_runs(plant: GroundPlant, profiles, speed, duration=None, dt=1e-3, track
     tracks : {1, 2}, optional
     engine : {"auto", "numpy", "numba"}, optional
         As for :func:`integrate`.
-    method : {"etdrk4", "rk4"}, optional
+    method : {"etdrk4", "rk4", "waveform"}, optional
         Integration method (:func:`integrate`).
 
     Returns
@@ -1329,7 +1355,7 @@ def taxi(plant: GroundPlant, profile, speed, duration=None, dt=1e-3, tracks=1,
         Step (s); default 1 ms.
     tracks : {1, 2}, optional
         Number of runway tracks (-).
-    method : {"etdrk4", "rk4"}, optional
+    method : {"etdrk4", "rk4", "waveform"}, optional
         Integration method (:func:`integrate`).
 
     Returns
@@ -1366,7 +1392,7 @@ def takeoff(plant: GroundPlant, profile, liftoff_speed, acceleration, start_spee
     dt : float, optional
         Step (s); default 1 ms.
     tracks : {1, 2}, optional
-    method : {"etdrk4", "rk4"}, optional
+    method : {"etdrk4", "rk4", "waveform"}, optional
         Integration method (:func:`integrate`).
 
     Returns
@@ -1531,15 +1557,15 @@ class MonteCarloResult:
         return control_plot([list(bars)], [[ax]], ax.figure)
 
 
-def _summaries(plant, profiles, speed, duration, dt, tracks, engine="auto"):
-    runs = taxi_runs(plant, profiles, speed, duration, dt, tracks, engine)
+def _summaries(plant, profiles, speed, duration, dt, tracks, engine="auto", method="etdrk4"):
+    runs = taxi_runs(plant, profiles, speed, duration, dt, tracks, engine, method)
     return (np.array([r.peak_strut_load for r in runs]), np.array([r.load_factor for r in runs]),
             np.array([r.airborne_time for r in runs]), np.array([r.pilot_peak for r in runs]),
             np.array([r.comfort.a_w if r.comfort is not None else math.nan for r in runs]))
 
 
 def monte_carlo(plant: GroundPlant, profiles, speed, duration=None, dt=1e-3, tracks=1, batch=16,
-                executor=None, engine="auto") -> MonteCarloResult:
+                executor=None, engine="auto", method="etdrk4") -> MonteCarloResult:
     """Nonlinear taxi runs over many runways, in batches, optionally in parallel.
 
     Parameters
@@ -1552,7 +1578,7 @@ def monte_carlo(plant: GroundPlant, profiles, speed, duration=None, dt=1e-3, tra
     duration : float, optional
         Run length (s); default as :func:`taxi_runs`.
     dt : float, optional
-        RK4 step (s).
+        Step (s); default 1 ms.
     tracks : {1, 2}, optional
     batch : int, optional
         Runs integrated together (vectorised) per task; default 16.
@@ -1561,10 +1587,12 @@ def monte_carlo(plant: GroundPlant, profiles, speed, duration=None, dt=1e-3, tra
         or a ``dask.distributed`` client gives the same results: the batches
         are the same either way.
     engine : {"auto", "numpy", "numba"}, optional
-        As for :func:`rk4`; ``"auto"`` is resolved here, in the calling
+        As for :func:`integrate`; ``"auto"`` is resolved here, in the calling
         process, and the workers use that engine (so that they compute what
         the serial run computes; a worker without numba then refuses
         ``"numba"``).
+    method : {"etdrk4", "rk4", "waveform"}, optional
+        Integration method (:func:`integrate`).
 
     Returns
     -------
@@ -1584,10 +1612,11 @@ def monte_carlo(plant: GroundPlant, profiles, speed, duration=None, dt=1e-3, tra
     if engine == "auto":
         from ._groundkernel import compiled
 
-        engine = "numba" if compiled() is not None and not getattr(plant, "stacked", 0) else "numpy"
+        engine = ("numba" if compiled(method) is not None and not getattr(plant, "stacked", 0)
+                  and method != "waveform" else "numpy")
     chunks = [profiles[i:i + batch] for i in range(0, len(profiles), batch)]
     args = ([plant] * len(chunks), chunks, [speed] * len(chunks), [duration] * len(chunks),
-            [dt] * len(chunks), [tracks] * len(chunks), [engine] * len(chunks))
+            [dt] * len(chunks), [tracks] * len(chunks), [engine] * len(chunks), [method] * len(chunks))
     parts = list(map(_summaries, *args) if executor is None else executor.map(_summaries, *args))
     cat = [np.concatenate([p[i] for p in parts]) for i in range(5)]
     return MonteCarloResult(tuple(g.name for g in plant.gears), *cat)

@@ -5,8 +5,8 @@ Run from the repository root::
     python benchmarks/bench_nonlinear.py [--duration 60] [--reference 3] [--batch 16]
 
 Case: the paper model on its nonlinear gears taxiing at 20 m/s over an
-ISO 8608 class C runway (seed 1), ETDRK4 (the default) and RK4 at a fixed
-step of 1 ms (and 0.5 ms):
+ISO 8608 class C runway (seed 1), ETDRK4 (the default), the waveform method
+(numpy only) and RK4 at a fixed step of 1 ms (and 0.5 ms):
 
 - one run with the compiled kernels (numba, the ``[fast]`` extra), if installed;
 - one run and a batch of ``--batch`` runs (different seeds) with the numpy engine;
@@ -46,9 +46,8 @@ def inputs(plant, profile, speed, duration, dt):
     return th, R[:, None], RD[:, None]
 
 
-def agreement(plant, profile, speed, Y, t):
-    """Largest difference over peak, per output group, of RK4 states Y against solve_ivp."""
-    ref = taxi_reference(plant, profile, speed, t)
+def agreement(plant, profile, speed, Y, t, ref):
+    """Largest difference over peak, per output group, of states Y against solve_ivp's ``ref``."""
     R, RD = runway_inputs(plant, profile, speed * t, speed)
     pv = plant.model.point_vector(plant.model.topology.occupant().point)
     out = {}
@@ -72,11 +71,11 @@ def main():
     profiles = [runway.iso8608("C", length, seed=s) for s in range(1, args.batch + 1)]
     rows = []
     n2 = 2 * plant.model.n
-    for method in ("etdrk4", "rk4"):
+    for method in ("etdrk4", "waveform", "rk4"):
         for dt in (1e-3, 5e-4):
             th, R, _ = inputs(plant, profiles[0], speed, args.duration, dt)
             y0 = np.zeros((1, n2))
-            if compiled(method) is not None:
+            if method != "waveform" and compiled(method) is not None:
                 integrate(plant, y0, dt, R[:41], method=method, engine="numba")  # compile (cached)
                 t_nb, _ = best(lambda y0=y0, dt=dt, R=R, m=method: integrate(
                     plant, y0, dt, R, method=m, engine="numba"), args.repeats)
@@ -91,7 +90,7 @@ def main():
                 plant, np.zeros((args.batch, n2)), dt, RB, method=m, engine="numpy"), args.repeats)
             rows.append((f"{method} numpy, {args.batch} runs, dt {dt * 1e3:g} ms", t_b, args.batch))
     tr = np.arange(int(round(args.reference / 1e-3)) + 1) * 1e-3
-    t_ref, _ = best(lambda: taxi_reference(plant, profiles[0], speed, tr), 1)
+    t_ref, ref = best(lambda: taxi_reference(plant, profiles[0], speed, tr), 1)
     per_ref = t_ref / args.reference
     print(f"taxi, ISO 8608 class C, {speed:g} m/s; runs over {args.duration:g} s, "
           f"solve_ivp (RK45, rtol 1e-8) over {args.reference:g} s: {t_ref:.2f} s")
@@ -99,12 +98,26 @@ def main():
     for name, t, runs in rows:
         per = t / runs / args.duration
         print(f"{name:<38}{t:>9.3f}{t / runs:>11.3f}{per:>12.4f}{per_ref / per:>13.1f}")
-    for method in ("etdrk4", "rk4"):
+    # how far from the limit: the arithmetic of one ETDRK4 step (its matrix-vector products
+    # and the gear coordinates of its four remainder evaluations) at the rate of one large
+    # numpy matrix product on this machine
+    m, p, g2 = n2, 2 * len(plant.laws) + 1 + len(plant.model.actuators), 2 * len(plant.laws)
+    flops = 2 * (4 * m * m + 6 * p * m + 6 * 3 * m + 4 * 2 * g2 * m)
+    A = np.random.default_rng(0).normal(size=(2000, 2000))
+    t_mm, _ = best(lambda: A @ A, 3)
+    rate = 2 * 2000 ** 3 / t_mm
+    t_floor = flops * args.duration / 1e-3 / rate
+    t_etd = min(t for name, t, runs in rows if name.startswith("etdrk4 numba, 1 run, dt 1 ms")) \
+        if compiled("etdrk4") is not None else float("nan")
+    print(f"limit: {flops} flops per ETDRK4 step; at {rate / 1e9:.1f} GFlop/s (a 2000x2000 numpy "
+          f"matrix product) the {args.duration:g} s run is {t_floor:.3f} s of arithmetic; the compiled "
+          f"kernel takes {t_etd / t_floor:.1f}x that")
+    for method in ("etdrk4", "waveform", "rk4"):
         for dt in (1e-3, 5e-4):
             th, R, _ = inputs(plant, profiles[0], speed, args.reference, dt)
             Y = integrate(plant, np.zeros((1, n2)), dt, R, method=method)[:, 0]
             k = int(round(1e-3 / dt))
-            err = agreement(plant, profiles[0], speed, Y[::k], tr)
+            err = agreement(plant, profiles[0], speed, Y[::k], tr, ref)
             print(f"agreement with solve_ivp, {method}, dt {dt * 1e3:g} ms (max difference / peak): "
                   + ", ".join(f"{k} {v:.1e}" for k, v in err.items()))
 

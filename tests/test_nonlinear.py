@@ -213,7 +213,7 @@ def test_a_step_too_coarse_is_refused(plant):
     with pytest.raises(ValueError, match="too coarse for the stiffest mode"):
         taxi(plant, bump, 20.0, dt=1.5e-3, method="rk4")
     taxi(plant, bump, 20.0, dt=1.5e-3)  # fine for ETDRK4
-    with pytest.raises(ValueError, match="method must be one of 'etdrk4', 'rk4'"):
+    with pytest.raises(ValueError, match="method must be one of 'etdrk4', 'rk4', 'waveform'"):
         taxi(plant, bump, 20.0, method="euler")
 
 
@@ -246,6 +246,56 @@ def test_etdrk4_at_1ms_agrees_with_solve_ivp_on_a_rough_runway(plant):
     err_etd, err_rk4 = _agreement(plant, rough, etd, 1), _agreement(plant, rough, classic, 1)
     assert err_etd.max() <= 1e-4
     assert err_rk4[0] > 10 * err_etd[0]  # the strut load, where the stiff pole shows
+
+
+def test_waveform_agrees_with_etdrk4_and_solve_ivp(plant):
+    from aircraft_ss._expint import Waveform
+    from aircraft_ss.nonlinear import _stepper
+
+    rough = runway.iso8608("C", 40.0, seed=1)
+    wave = taxi(plant, rough, 20.0, duration=1.0, method="waveform")
+    etd = taxi(plant, rough, 20.0, duration=1.0)
+    assert np.abs(wave.strut_force - etd.strut_force).max() <= 2e-5 * etd.peak_strut_load.max()
+    assert _agreement(plant, rough, wave, 1).max() <= 1e-4
+    stepper = _stepper(plant, 1e-3, "waveform")
+    assert isinstance(stepper, Waveform) and stepper.fallbacks == 0  # smooth: every window converged
+
+
+def test_waveform_through_lift_off_and_its_etdrk4_fallback(plant):
+    from aircraft_ss._expint import Waveform
+    from aircraft_ss.nonlinear import etd_matrices, remainder_function
+
+    bump = runway.one_minus_cosine(0.05, 5.0, total_length=30.0)
+    wave = taxi(plant, bump, 20.0, duration=0.8, method="waveform")  # every tyre leaves the runway
+    assert np.all(wave.airborne_time > 0)
+    assert _agreement(plant, bump, wave, 1).max() <= 5e-4
+    # several runs at once: the same figures (to the sweeps' tolerance)
+    two = taxi_runs(plant, [bump, runway.one_minus_cosine(0.02, 5.0, total_length=30.0)], 20.0,
+                    duration=0.8, method="waveform")
+    assert np.abs(two[0].strut_force - wave.strut_force).max() <= 1e-5 * wave.peak_strut_load.max()
+    # windows that never converge are halved down to the smallest, then stepped by ETDRK4:
+    # one-step, so the windows together are exactly ETDRK4 over the whole run
+    dt, N = 1e-3, 300
+    th = np.arange(2 * N + 1) * dt / 2
+    R = runway_inputs(plant, bump, 20.0 * th, 20.0)[0][:, None]
+    RD = (R[2::2] - R[:-2:2]) / dt
+    J, Jr, Jd, BN = etd_matrices(plant)
+    stubborn = Waveform(J, Jr, Jd, dt, BN, window=200, max_sweeps=1, smallest=50)
+    rem = remainder_function(plant, R, RD)
+    got = stubborn.run(rem, np.zeros((1, 22)), R, RD, N)
+    want = stubborn.etd.run(rem, np.zeros((1, 22)), R, RD, N)
+    assert stubborn.fallbacks == N // 50
+    assert np.abs(got - want).max() <= 1e-12 * np.abs(want).max()
+
+
+def test_waveform_refuses_what_it_cannot_run(model, plant):
+    from aircraft_ss.nonlinear import stack_plants
+
+    bump = runway.one_minus_cosine(0.01, 5.0, total_length=15.0)
+    with pytest.raises(ValueError, match="method='waveform' runs one parameter set with the numpy engine"):
+        taxi_runs(plant, [bump], 20.0, method="waveform", engine="numba")
+    with pytest.raises(ValueError, match="method='waveform' runs one parameter set"):
+        taxi_runs(stack_plants([plant, plant]), [bump, bump], 20.0, method="waveform")
 
 
 def test_etdrk4_is_exact_on_the_linear_part(plant):
