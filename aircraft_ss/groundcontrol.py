@@ -165,13 +165,16 @@ def closed_loop_run(plant: GroundPlant, design, profile, speed, duration, dt=1e-
         the fastest closed-loop pole and the lag (an LQG design's Kalman
         filter, near -1.5e5 1/s, then needs about 2e-5 s).
     limits : ActuatorLimits, optional
-    method : {"etdrk4", "rk4"}, optional
+    method : {"etdrk4", "rk4", "waveform"}, optional
         ``"etdrk4"`` (default): the closed loop linearised at the static
         equilibrium (plant, sensors, controller and actuator lag) is
         integrated exactly, and what the gear laws and the saturation add
         to it to fourth order (:func:`aircraft_ss.nonlinear.integrate`); the
         step is then limited only by the gear laws' own stiffness.
-        ``"rk4"``: the classical RK4 on the whole loop.
+        ``"waveform"``: the same split, the remainder iterated over windows
+        (faster on numpy; windows where the actuators saturate are halved
+        and stepped by ETDRK4). ``"rk4"``: the classical RK4 on the whole
+        loop.
 
     Returns
     -------
@@ -190,10 +193,10 @@ def closed_loop_run(plant: GroundPlant, design, profile, speed, duration, dt=1e-
                          f"{model.actuators}")
     V = positive("speed", speed, "m/s")
     T = positive("duration", duration, "s")
-    if method == "etdrk4":
-        return _closed_loop_etd(plant, design, profile, V, T, dt, limits)
+    if method in ("etdrk4", "waveform"):
+        return _closed_loop_etd(plant, design, profile, V, T, dt, limits, method)
     if method != "rk4":
-        raise ValueError(f"method must be one of 'etdrk4', 'rk4', got {method!r}")
+        raise ValueError(f"method must be one of 'etdrk4', 'rk4', 'waveform', got {method!r}")
     dt = plant.check_step(dt)
     lam = max(np.abs(np.linalg.eigvals(design.closed_loop.A)).max(initial=0.0), 1.0 / limits.lag)
     if dt * lam > RK4_LIMIT:
@@ -245,9 +248,9 @@ def closed_loop_run(plant: GroundPlant, design, profile, speed, duration, dt=1e-
     return ClosedLoopRun(design.name, run, Uout.T, Cmd.T, limits)
 
 
-def _closed_loop_etd(plant: GroundPlant, design, profile, V, T, dt, limits):
-    """:func:`closed_loop_run` by ETDRK4 about the linearised closed loop."""
-    from ._expint import ETDRK4, jacobians
+def _closed_loop_etd(plant: GroundPlant, design, profile, V, T, dt, limits, method):
+    """:func:`closed_loop_run` by ETDRK4 (or the waveform method) about the linearised closed loop."""
+    from ._expint import ETDRK4, Waveform, jacobians
     from .nonlinear import etd_matrices, remainder_function
 
     model = plant.model
@@ -269,10 +272,10 @@ def _closed_loop_etd(plant: GroundPlant, design, profile, V, T, dt, limits):
 
     def loop(Z, r, rd, dF, sat):
         """Closed-loop rate, affine in every argument, and the command (N)."""
-        Y, xc, u = Z[:, :m], Z[:, m:m + nc], Z[:, m + nc:]
-        nv = np.concatenate([dF, np.zeros((Z.shape[0], 1)), u], axis=-1)
+        Y, xc, u = Z[..., :m], Z[..., m:m + nc], Z[..., m + nc:]
+        nv = np.concatenate([dF, np.zeros(Z.shape[:-1] + (1,)), u], axis=-1)
         Yd = Y @ J.T + r @ Jr.T + rd @ Jd.T + nv @ BN.T
-        xdd = Yd[:, n:] + rd @ FT
+        xdd = Yd[..., n:] + rd @ FT
         y = Y @ Ck.T + np.concatenate([r, u], axis=-1) @ Dk.T + xdd @ Pa.T
         cmd = xc @ Cc.T + y @ Dc.T
         dxc = xc @ Ac.T + y @ Bc.T
@@ -290,11 +293,11 @@ def _closed_loop_etd(plant: GroundPlant, design, profile, V, T, dt, limits):
     plant_rem = remainder_function(plant, R, RD)
 
     def remainder(Z, i, k):
-        dF = plant_rem(Z[:, :m], i, k)[:, :2 * g]
-        _, cmd = loop(Z, R[i], RD[k], dF, zero_s)
+        dF = plant_rem(Z[..., :m], i, k)[..., :2 * g]
+        _, cmd = loop(Z, R[i], RD[k], dF, np.zeros(Z.shape[:-1] + (na,)))
         return np.concatenate([dF, np.clip(cmd, -Fmax, Fmax) - cmd], axis=-1)
 
-    stepper = ETDRK4(Jcl, Jrcl, Jdcl, dt, BNcl)
+    stepper = (Waveform if method == "waveform" else ETDRK4)(Jcl, Jrcl, Jdcl, dt, BNcl)
     Z = stepper.run(remainder, np.zeros((1, mz)), R, RD, N)[:, 0]
     # commands at the steps, all at once (the last step's runway rate held)
     RDs = np.concatenate([RD[:, 0], RD[-1:, 0]])
@@ -418,7 +421,7 @@ def compare_designs(plant: GroundPlant, designs, profile, speed, duration, dt=1e
     speed, duration, dt : float
         m/s, s, s (``dt`` default 1 ms).
     limits : ActuatorLimits, optional
-    method : {"etdrk4", "rk4"}, optional
+    method : {"etdrk4", "rk4", "waveform"}, optional
         Integration method of every run (:func:`closed_loop_run`).
 
     Returns

@@ -725,7 +725,7 @@ def _nonlinear_active(plant) -> dict:
     speed, duration, seed, limits = 10.0, 6.0, 8608, ActuatorLimits()
     rough = runway.iso8608("C", speed * duration + 40.0, seed=seed)
     designs = [active.skyhook_design(model), active.lqr_design(model), active.lqg_design(model)]
-    cmp = compare_designs(plant, designs, rough, speed, duration, limits=limits)
+    cmp = compare_designs(plant, designs, rough, speed, duration, limits=limits, method="waveform")
     rows = ["| design | seat a_w nonlinear (m/s^2) | reduction | linear prediction (m/s^2) | reduction "
             "| peak force (kN) | saturated (share of time) |", "|---|---:|---:|---:|---:|---:|---:|"]
     for r in cmp.table():
@@ -740,7 +740,8 @@ def _nonlinear_active(plant) -> dict:
     caption = (f"Active gear on the nonlinear plant (`groundcontrol.compare_designs`): ISO 8608 class C at "
                f"{speed:g} m/s, {duration:g} s, seed {seed}, actuators saturating at "
                f"{limits.force / 1e3:g} kN with a {limits.lag * 1e3:g} ms lag; the linear prediction is the "
-               "linear closed loop without limits. Seat `a_w` after 2 s settling:")
+               "linear closed loop without limits; the waveform method at 1 ms. Seat `a_w` after 2 s "
+               "settling:")
     return {"caption": caption, "rows": rows}
 
 

@@ -69,6 +69,17 @@ def test_etdrk4_closed_loop_equals_rk4_at_a_fine_step(plant, lqr):
     assert np.abs(etd.force - rk4.force[:, ::4]).max() <= 1e-3 * etd.limits.force
 
 
+def test_waveform_closed_loop_equals_etdrk4(plant, lqg):
+    rough = runway.iso8608("C", 60.0, seed=8608)
+    limits = ActuatorLimits(force=10e3)
+    etd = closed_loop_run(plant, lqg, rough, 10.0, 2.0, limits=limits)
+    wave = closed_loop_run(plant, lqg, rough, 10.0, 2.0, limits=limits, method="waveform")
+    assert etd.saturated > 0.05  # windows where the actuators saturate: halved, then ETDRK4
+    a, b = wave.run.seat_acceleration, etd.run.seat_acceleration
+    assert np.abs(a - b).max() <= 1e-4 * np.abs(b).max()
+    assert np.abs(wave.force - etd.force).max() <= 1e-4 * limits.force
+
+
 def test_a_step_too_coarse_for_the_closed_loop_is_refused(plant, lqg):
     rough = runway.iso8608("C", 60.0, seed=8608)
     with pytest.raises(ValueError, match="too coarse for the closed loop of 'lqg'"):
