@@ -18,6 +18,47 @@ except ImportError:  # pragma: no cover - exercised where numba is absent
     numba = None
 
 
+def _gear(k, X, V, r, rd, P):
+    """Stroke, stroke rate, tyre compression, its rate, strut and tyre force of gear ``k``."""
+    (Ax, Av, Us, Ut, Gs, Gt, Bs, Bt, F, Ar, Bu, c0, eL, s_eq, d_eq,
+     A, V0, npoly, P0A, PaA, Vmin, cl, cqc, cqr, Ff, vf, L, ks, cs, kt, ct, donset) = P
+    n = V.shape[0]
+    ng = r.shape[0]
+    ds = 0.0
+    dv = 0.0
+    dt_ = 0.0
+    dtv = 0.0
+    for j in range(n):
+        ds += Us[k, j] * X[j]
+        dv += Us[k, j] * V[j]
+        dt_ += Ut[k, j] * X[j]
+        dtv += Ut[k, j] * V[j]
+    for j in range(ng):
+        ds -= Gs[k, j] * r[j]
+        dv -= Gs[k, j] * rd[j]
+        dt_ -= Gt[k, j] * r[j]
+        dtv -= Gt[k, j] * rd[j]
+    s = s_eq[k] - ds
+    v = -dv
+    vol = V0[k] - A[k] * max(s, 0.0)
+    if vol < Vmin[k]:
+        vol = Vmin[k]
+    f = P0A[k] * (V0[k] / vol) ** npoly[k] - PaA[k]
+    cq = cqc[k] if v > 0 else cqr[k]
+    f += (cl[k] + cq * abs(v)) * v + Ff[k] * math.tanh(v / vf[k])
+    over = min(s, 0.0) + max(s - L[k], 0.0)
+    f += ks[k] * over
+    if over != 0.0:
+        f += cs[k] * v
+    d = d_eq[k] - dt_
+    dd = -dtv
+    ft = 0.0
+    if d > 0:
+        w = min(max(d * donset[k], 0.0), 1.0)
+        ft = max(kt[k] * d + ct[k] * w * dd, 0.0)
+    return s, v, d, dd, f, ft
+
+
 def _acc(X, W, r, rd, lift, u, out_v, out_a, P):
     (Ax, Av, Us, Ut, Gs, Gt, Bs, Bt, F, Ar, Bu, c0, eL, s_eq, d_eq,
      A, V0, npoly, P0A, PaA, Vmin, cl, cqc, cqr, Ff, vf, L, ks, cs, kt, ct, donset) = P
@@ -39,38 +80,7 @@ def _acc(X, W, r, rd, lift, u, out_v, out_a, P):
             a += Bu[i, j] * u[j]
         out_a[i] = a
     for k in range(g):
-        ds = 0.0
-        dv = 0.0
-        dt_ = 0.0
-        dtv = 0.0
-        for j in range(n):
-            ds += Us[k, j] * X[j]
-            dv += Us[k, j] * out_v[j]
-            dt_ += Ut[k, j] * X[j]
-            dtv += Ut[k, j] * out_v[j]
-        for j in range(ng):
-            ds -= Gs[k, j] * r[j]
-            dv -= Gs[k, j] * rd[j]
-            dt_ -= Gt[k, j] * r[j]
-            dtv -= Gt[k, j] * rd[j]
-        s = s_eq[k] - ds
-        v = -dv
-        vol = V0[k] - A[k] * max(s, 0.0)
-        if vol < Vmin[k]:
-            vol = Vmin[k]
-        f = P0A[k] * (V0[k] / vol) ** npoly[k] - PaA[k]
-        cq = cqc[k] if v > 0 else cqr[k]
-        f += (cl[k] + cq * abs(v)) * v + Ff[k] * math.tanh(v / vf[k])
-        over = min(s, 0.0) + max(s - L[k], 0.0)
-        f += ks[k] * over
-        if over != 0.0:
-            f += cs[k] * v
-        d = d_eq[k] - dt_
-        dd = -dtv
-        ft = 0.0
-        if d > 0:
-            w = min(max(d * donset[k], 0.0), 1.0)
-            ft = max(kt[k] * d + ct[k] * w * dd, 0.0)
+        s, v, d, dd, f, ft = _gear(k, X, out_v, r, rd, P)
         for i in range(n):
             out_a[i] += Bs[i, k] * f + Bt[i, k] * ft
 
@@ -139,39 +149,8 @@ def _remainder(Y, r, rd, lift, u, P, LIN, V, out):
             acc += F[i, j] * r[j]
         V[i] = acc
     for k in range(g):
-        ds = 0.0
-        dv = 0.0
-        dt_ = 0.0
-        dtv = 0.0
-        for j in range(n):
-            ds += Us[k, j] * Y[j]
-            dv += Us[k, j] * V[j]
-            dt_ += Ut[k, j] * Y[j]
-            dtv += Ut[k, j] * V[j]
-        for j in range(ng):
-            ds -= Gs[k, j] * r[j]
-            dv -= Gs[k, j] * rd[j]
-            dt_ -= Gt[k, j] * r[j]
-            dtv -= Gt[k, j] * rd[j]
-        s = s_eq[k] - ds
-        v = -dv
-        vol = V0[k] - A[k] * max(s, 0.0)
-        if vol < Vmin[k]:
-            vol = Vmin[k]
-        f = P0A[k] * (V0[k] / vol) ** npoly[k] - PaA[k]
-        cq = cqc[k] if v > 0 else cqr[k]
-        f += (cl[k] + cq * abs(v)) * v + Ff[k] * math.tanh(v / vf[k])
-        over = min(s, 0.0) + max(s - L[k], 0.0)
-        f += ks[k] * over
-        if over != 0.0:
-            f += cs[k] * v
+        s, v, d, dd, f, ft = _gear(k, Y, V, r, rd, P)
         out[k] = f - (F0[k] + Kq[k] * (s - s_eq[k]) + Cq[k] * v)
-        d = d_eq[k] - dt_
-        dd = -dtv
-        ft = 0.0
-        if d > 0:
-            w = min(max(d * donset[k], 0.0), 1.0)
-            ft = max(kt[k] * d + ct[k] * w * dd, 0.0)
         out[g + k] = ft - (F0[g + k] + Kq[g + k] * (d - d_eq[k]) + Cq[g + k] * dd)
     out[2 * g] = lift
     for j in range(out.shape[0] - 2 * g - 1):  # actuator forces, zero for a run without them
@@ -242,6 +221,7 @@ def _run_etd(X0, W0, dt, R, RD, LIFT, U, out, P, M, LIN):
 
 
 if numba is not None:
+    _gear = numba.njit(cache=True)(_gear)
     _acc = numba.njit(cache=True)(_acc)
     _run = numba.njit(cache=True)(_run)
     _rowmul = numba.njit(cache=True)(_rowmul)
