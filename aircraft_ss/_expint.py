@@ -206,7 +206,8 @@ class Waveform:
 
     Over a window of steps the remainder ``n`` is taken from the previous
     sweep at every half step of the window and interpolated, over each step,
-    by the cubic through the half steps ``-1/2, 0, 1/2, 1`` (fourth order);
+    by the cubic through the half steps ``-1/2, 0, 1/2, 1`` (each with that
+    step's runway rate, as ETDRK4's stages);
     the linear part and the runway forcing are integrated exactly, as in
     :class:`ETDRK4`. The states this gives (at the steps, and from them at
     the half steps) update ``n``, until a sweep changes no state by more
@@ -215,10 +216,10 @@ class Waveform:
     handful of vectorised operations over every step of the window (the
     linear recursion runs mode by mode through :func:`scipy.signal.lfilter`),
     so an integrator bound by the interpreter's per-step cost gains about
-    the window length. A window whose sweeps stop contracting (a tyre
-    leaving the ground, a stop engaging: the remainder is then as stiff as
-    the plant) is stepped by :class:`ETDRK4` instead; ``fallbacks`` counts
-    them.
+    the window length. A window whose sweeps stop contracting (the
+    remainder as stiff as the plant: a touchdown, a stop engaging) is
+    halved, and the smallest are stepped by :class:`ETDRK4`; ``fallbacks``
+    counts them (a tyre leaving the ground in a taxi run converges).
 
     Parameters
     ----------
@@ -228,8 +229,9 @@ class Waveform:
         Steps per window (>= 2); default 2000.
     tol : float, optional
         Convergence of the sweeps (relative to each state's largest value in
-        the window, or to 1e-6 of the largest of all); default 1e-7, well
-        below the method's own error.
+        the window, or to 1e-6 of the largest of all); default 3e-7, below
+        the method's own error (it and ETDRK4 differ by about 4e-6 of the
+        states at 1 ms on a rough runway).
     max_sweeps : int, optional
         Sweeps before a window is halved; default 30.
     smallest : int, optional
@@ -240,7 +242,7 @@ class Waveform:
     #: interpolation nodes of the remainder over a step, in steps: centred, and at the run's start
     NODES = {"centre": (-0.5, 0.0, 0.5, 1.0), "first": (0.0, 0.5, 1.0, 1.5)}
 
-    def __init__(self, J, Jr, Jd, dt, BN=None, window=2000, tol=1e-7, max_sweeps=30, smallest=64):
+    def __init__(self, J, Jr, Jd, dt, BN=None, window=2000, tol=3e-7, max_sweeps=30, smallest=64):
         J, Jr, Jd = (np.asarray(a, dtype=float) for a in (J, Jr, Jd))
         if J.ndim == 3:
             if J.shape[0] != 1:
@@ -284,25 +286,40 @@ class Waveform:
                                                zi=(d * Z0[:, j])[None])[0]
         return _mm(out, self.Pinv).real
 
-    def _quadrature(self, nh, nprev):
-        """The remainder's integrals over every step and over its first half, (W, B, 2m).
+    def _nodes(self, remainder, Yh, yprev, k0, consistent=True):
+        """``n`` at the four interpolation nodes of every step of a window, (W, 4, B, p).
 
-        ``nh`` holds ``n`` at the window's half steps ``0 .. 2W``; ``nprev`` at
-        the half step before (None at the run's start).
+        ``Yh`` holds the states at the window's half steps ``0 .. 2W``;
+        ``yprev`` the state at the half step before (None at the run's start,
+        or after a window stepped by ETDRK4: the first step then looks
+        forward). Every node of step ``k`` takes that step's runway rate, as
+        ETDRK4's stages do: the remainder can depend on it (a tyre within its
+        damping onset), and a rate jumping inside one cubic would cost the
+        order. With ``consistent=False`` every half step takes its own step's
+        rate instead (half the evaluations: the sweeps far from convergence).
         """
-        W = (nh.shape[0] - 1) // 2
-        ext = np.concatenate([(nh[0] if nprev is None else nprev)[None], nh])  # ext[j + 1] = n_{j/2}
+        W = (Yh.shape[0] - 1) // 2
+        ext = np.concatenate([(Yh[0] if yprev is None else yprev)[None], Yh])  # ext[j + 1] = y_{j/2}
         k = np.arange(W)
-        if nprev is None:  # the run's first step: a forward stencil; the centred one after it
-            G = np.zeros((W,) + nh.shape[1:-1] + (self.weights["first"][0][1].shape[1],))
-            for c, Wc in self.weights["first"]:
-                G[0] += _mm(ext[1 + c], Wc)
-            for c, Wc in self.weights["centre"]:
-                G[1:] += _mm(ext[2 * k[1:] + 1 + c], Wc)
-            return G
+        J = 2 * k[:, None] + np.array([c for c, _ in self.weights["centre"]])[None]
+        if yprev is None:
+            J[0] = [c for c, _ in self.weights["first"]]
+        if not consistent:
+            j = np.arange(-1, 2 * W + 1) + 2 * k0
+            n = remainder(ext, np.maximum(j, 0), np.clip(j // 2, 0, self._N - 1))
+            return n[J + 1]
+        S = ext[J + 1]
+        n = remainder(S.reshape((-1,) + S.shape[2:]), (2 * k0 + J).ravel(),
+                      np.repeat(k0 + k, J.shape[1]))
+        return n.reshape(J.shape + n.shape[1:])
+
+    def _quadrature(self, nodes, forward):
+        """The remainder's integrals over every step and over its first half, (W, B, 2m)."""
         G = 0.0
-        for c, Wc in self.weights["centre"]:
-            G = G + _mm(ext[2 * k + 1 + c], Wc)
+        for c, (_, Wc) in enumerate(self.weights["centre"]):
+            G = G + _mm(nodes[:, c], Wc)
+        if forward:  # the first step's nodes look forward
+            G[0] = sum(_mm(nodes[0, c], Wc) for c, (_, Wc) in enumerate(self.weights["first"]))
         return G
 
     def run(self, remainder, Y0, R, RD, N):
@@ -312,46 +329,49 @@ class Waveform:
         F1 = _mm(R[:-1:2], etd.Ha) + _mm(R[1::2], etd.Hb) + gd
         Fr = _mm(F1, etd.E2) + _mm(R[1::2], etd.Ha) + _mm(R[2::2], etd.Hb) + gd
 
-        def n_at(Yh, k0):  # the remainder at half steps 2 k0 .. 2 k0 + len(Yh) - 1
-            i = np.arange(2 * k0, 2 * k0 + Yh.shape[0])
-            return remainder(Yh, i, np.minimum(i // 2, N - 1))
-
         def shifted(k0):
             return lambda Y, i, k: remainder(Y, i + 2 * k0, k + k0)
 
         m = Y0.shape[-1]
+        self._N = N
         out = np.empty((N + 1,) + Y0.shape)
         out[0] = Y0
-        nprev = None
+        yprev = nlast = None
         k0, W = 0, self.window
         while k0 < N:
             W = min(W, N - k0)
             y0 = out[k0]
-            Yh = np.broadcast_to(y0, (2 * W + 1,) + y0.shape).copy()  # first guess: the state held,
-            nh = n_at(Yh, k0) if nprev is None else np.broadcast_to(nprev, (2 * W + 1,) + nprev.shape)
-            # or the remainder held from the window before
-            converged, last = False, np.inf
-            for sweep in range(self.max_sweeps):
-                Q = self._quadrature(nh, nprev)
-                Y = np.concatenate([y0[None], self._linear(y0, Fr[k0:k0 + W] + Q[..., :m])])
-                mid = _mm(Y[:-1], etd.E2) + F1[k0:k0 + W] + Q[..., m:]
-                new = np.empty_like(Yh)
-                new[::2], new[1::2] = Y, mid
-                change = np.abs(new - Yh).max(axis=(0, 1))
-                size = np.abs(new).max(axis=(0, 1))
-                # states below 1e-6 of the largest count against that (a motion the run hardly excites)
-                rel = float((change / np.maximum(size, 1e-6 * size.max() + 1e-300)).max())
-                Yh = new
-                nh = n_at(Yh, k0)
-                if rel <= self.tol:
-                    converged = True
-                    break
-                if sweep >= 3 and rel > 0.7 * last:  # stopped contracting
-                    break
-                last = rel
+            converged = False
+            if W >= 2 or yprev is not None:  # a forward first step needs two steps
+                Yh = np.broadcast_to(y0, (2 * W + 1,) + y0.shape).copy()  # first guess: the state held
+                consistent = False  # until the sweeps are within 1e-4: then each step its own rate
+                if nlast is None:
+                    nodes = self._nodes(remainder, Yh, yprev, k0, consistent)
+                else:  # the remainder held from the end of the window before
+                    nodes = np.broadcast_to(nlast, (W, 4) + nlast.shape)
+                last = np.inf
+                for sweep in range(self.max_sweeps):
+                    Q = self._quadrature(nodes, yprev is None)
+                    Y = np.concatenate([y0[None], self._linear(y0, Fr[k0:k0 + W] + Q[..., :m])])
+                    mid = _mm(Y[:-1], etd.E2) + F1[k0:k0 + W] + Q[..., m:]
+                    new = np.empty_like(Yh)
+                    new[::2], new[1::2] = Y, mid
+                    change = np.abs(new - Yh).max(axis=(0, 1))
+                    size = np.abs(new).max(axis=(0, 1))
+                    # states below 1e-6 of the largest count against that (a motion the run hardly excites)
+                    rel = float((change / np.maximum(size, 1e-6 * size.max() + 1e-300)).max())
+                    Yh = new
+                    if rel <= self.tol and consistent:
+                        converged = True
+                        break
+                    consistent = consistent or rel <= 1e-4
+                    nodes = self._nodes(remainder, Yh, yprev, k0, consistent)
+                    if sweep >= 3 and rel > 0.7 * last:  # stopped contracting
+                        break
+                    last = rel
             if converged:
                 out[k0 + 1:k0 + W + 1] = Yh[2::2]
-                nprev = nh[-2]
+                yprev, nlast = Yh[-2], nodes[-1, -1]
             elif W > self.smallest:  # try the first half alone
                 W = max(W // 2, self.smallest)
                 continue
@@ -359,7 +379,7 @@ class Waveform:
                 self.fallbacks += 1
                 out[k0 + 1:k0 + W + 1] = etd.run(shifted(k0), y0, R[2 * k0:2 * (k0 + W) + 1],
                                                  RD[k0:k0 + W], W)[1:]
-                nprev = None  # no half step before the next window: its first step looks forward
+                yprev = nlast = None  # no half step before the next window: its first step looks forward
             k0 += W
             W = self.window
         return out

@@ -784,8 +784,8 @@ def integrate(plant: GroundPlant, y0, dt, R, lift=None, U=None, method="etdrk4",
         vectorised over the window (numpy only, one parameter set; about
         ten times faster than ETDRK4 on numpy for a taxi run, agreeing with
         it to about 1e-5 of the peaks). Windows whose sweeps stop
-        converging (a tyre leaving the ground, a stop engaging) are halved
-        down to 64 steps and then stepped by ETDRK4.
+        converging (a touchdown, a stop engaging) are halved down to 64
+        steps and then stepped by ETDRK4.
     engine : {"auto", "numpy", "numba"}, optional
         ``"numpy"``: vectorised over the runs; ``"numba"``: a compiled
         kernel of ETDRK4 or RK4 (needs the optional numba, the ``[fast]``

@@ -229,7 +229,7 @@ def _agreement(plant, profile, run, every):
 
 
 @pytest.mark.parametrize("method, dt, tol", [("etdrk4", 5e-4, 1e-4), ("rk4", 5e-4, 1e-4),
-                                             ("etdrk4", 1e-3, 5e-4)])
+                                             ("etdrk4", 1e-3, 4e-4), ("rk4", 1e-3, 1.5e-3)])
 def test_integrators_agree_with_solve_ivp_through_lift_off(plant, method, dt, tol):
     bump = runway.one_minus_cosine(0.05, 5.0, total_length=30.0)
     run = taxi(plant, bump, 20.0, duration=0.8, dt=dt, method=method)  # the mains lift off at 0.6 s
@@ -253,12 +253,35 @@ def test_waveform_agrees_with_etdrk4_and_solve_ivp(plant):
     from aircraft_ss.nonlinear import _stepper
 
     rough = runway.iso8608("C", 40.0, seed=1)
+    stepper = _stepper(plant, 1e-3, "waveform")
+    before = stepper.fallbacks  # the cached stepper counts over every run
     wave = taxi(plant, rough, 20.0, duration=1.0, method="waveform")
     etd = taxi(plant, rough, 20.0, duration=1.0)
     assert np.abs(wave.strut_force - etd.strut_force).max() <= 2e-5 * etd.peak_strut_load.max()
     assert _agreement(plant, rough, wave, 1).max() <= 1e-4
-    stepper = _stepper(plant, 1e-3, "waveform")
-    assert isinstance(stepper, Waveform) and stepper.fallbacks == 0  # smooth: every window converged
+    assert isinstance(stepper, Waveform) and stepper.fallbacks == before  # every window converged
+
+
+@pytest.mark.parametrize("steps", [1, 2, 3])
+def test_waveform_on_the_shortest_runs(plant, steps):
+    bump = runway.one_minus_cosine(0.05, 5.0, total_length=30.0)
+    wave = taxi(plant, bump, 20.0, duration=steps * 1e-3, method="waveform")
+    etd = taxi(plant, bump, 20.0, duration=steps * 1e-3)
+    assert wave.strut_force.shape == (3, steps + 1)
+    assert np.abs(wave.strut_force - etd.strut_force).max() <= 1e-6 * etd.peak_strut_load.max()
+
+
+def test_waveform_converges_at_high_order_where_the_tyre_damping_ramps(plant):
+    # within 2 mm of lifting off, a tyre's damping (and so the remainder) depends on the
+    # runway rate: each step's nodes take that step's rate, so halving the step still
+    # divides the difference to ETDRK4 by more than 4
+    bump = runway.one_minus_cosine(0.05, 5.0, total_length=30.0)
+    diff = []
+    for dt in (1e-3, 5e-4):
+        wave = taxi(plant, bump, 20.0, duration=0.4, dt=dt, method="waveform")
+        etd = taxi(plant, bump, 20.0, duration=0.4, dt=dt)
+        diff.append(np.abs(wave.strut_force - etd.strut_force).max() / etd.peak_strut_load.max())
+    assert diff[0] < 1e-5 and diff[1] < diff[0] / 4
 
 
 def test_waveform_through_lift_off_and_its_etdrk4_fallback(plant):
