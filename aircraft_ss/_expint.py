@@ -135,8 +135,6 @@ class ETDRK4:
             # int_0^s e^{J (s - t)} (ra + (rb - ra) t / s) dt = s (phi1 - phi2) ra + s phi2 rb
             "Ha": (s * (q1 - q2)) @ Jr, "Hb": (s * q2) @ Jr, "Hc": (s * q1) @ Jd,
         }
-        self.stacked = J.ndim == 3
-        self.dt = h
         for k, v in mats.items():
             setattr(self, k, np.ascontiguousarray(np.swapaxes(v, -1, -2)))
 
@@ -286,7 +284,7 @@ class Waveform:
                                                zi=(d * Z0[:, j])[None])[0]
         return _mm(out, self.Pinv).real
 
-    def _nodes(self, remainder, Yh, yprev, k0, consistent=True):
+    def _nodes(self, remainder, Yh, yprev, k0, N, consistent=True):
         """``n`` at the four interpolation nodes of every step of a window, (W, 4, B, p).
 
         ``Yh`` holds the states at the window's half steps ``0 .. 2W``;
@@ -306,7 +304,7 @@ class Waveform:
             J[0] = [c for c, _ in self.weights["first"]]
         if not consistent:
             j = np.arange(-1, 2 * W + 1) + 2 * k0
-            n = remainder(ext, np.maximum(j, 0), np.clip(j // 2, 0, self._N - 1))
+            n = remainder(ext, np.maximum(j, 0), np.clip(j // 2, 0, N - 1))
             return n[J + 1]
         S = ext[J + 1]
         n = remainder(S.reshape((-1,) + S.shape[2:]), (2 * k0 + J).ravel(),
@@ -333,7 +331,6 @@ class Waveform:
             return lambda Y, i, k: remainder(Y, i + 2 * k0, k + k0)
 
         m = Y0.shape[-1]
-        self._N = N
         out = np.empty((N + 1,) + Y0.shape)
         out[0] = Y0
         yprev = nlast = None
@@ -346,7 +343,7 @@ class Waveform:
                 Yh = np.broadcast_to(y0, (2 * W + 1,) + y0.shape).copy()  # first guess: the state held
                 consistent = False  # until the sweeps are within 1e-4: then each step its own rate
                 if nlast is None:
-                    nodes = self._nodes(remainder, Yh, yprev, k0, consistent)
+                    nodes = self._nodes(remainder, Yh, yprev, k0, N, consistent)
                 else:  # the remainder held from the end of the window before
                     nodes = np.broadcast_to(nlast, (W, 4) + nlast.shape)
                 last = np.inf
@@ -365,7 +362,7 @@ class Waveform:
                         converged = True
                         break
                     consistent = consistent or rel <= 1e-4
-                    nodes = self._nodes(remainder, Yh, yprev, k0, consistent)
+                    nodes = self._nodes(remainder, Yh, yprev, k0, N, consistent)
                     if sweep >= 3 and rel > 0.7 * last:  # stopped contracting
                         break
                     last = rel

@@ -24,7 +24,7 @@ import numpy as np
 from ._checks import positive
 from .comfort import evaluate
 from .description import ModelError
-from .nonlinear import RK4_LIMIT, GroundPlant, GroundRun, ground_runs, runway_inputs
+from .nonlinear import METHODS, RK4_LIMIT, GroundPlant, GroundRun, ground_runs, runway_inputs
 
 __all__ = ["ActuatorLimits", "ClosedLoopRun", "ActiveComparison", "closed_loop_run", "compare_designs"]
 
@@ -196,7 +196,7 @@ def closed_loop_run(plant: GroundPlant, design, profile, speed, duration, dt=1e-
     if method in ("etdrk4", "waveform"):
         return _closed_loop_etd(plant, design, profile, V, T, dt, limits, method)
     if method != "rk4":
-        raise ValueError(f"method must be one of 'etdrk4', 'rk4', 'waveform', got {method!r}")
+        raise ValueError(f"method must be one of {', '.join(map(repr, METHODS))}, got {method!r}")
     dt = plant.check_step(dt)
     lam = max(np.abs(np.linalg.eigvals(design.closed_loop.A)).max(initial=0.0), 1.0 / limits.lag)
     if dt * lam > RK4_LIMIT:

@@ -449,7 +449,7 @@ class GroundPlant:
             w = scipy.linalg.eigh(dK, self.model.M, eigvals_only=True)
             return float(np.sqrt(max(w.max(), 0.0)))
         if method != "rk4":
-            raise ValueError(f"method must be one of 'etdrk4', 'rk4', 'waveform', got {method!r}")
+            raise ValueError(f"method must be one of {', '.join(map(repr, METHODS))}, got {method!r}")
         lam = np.abs(np.linalg.eigvals(self.model.to_statespace().A)).max()
         K = self.model.K + dK
         A = np.block([[np.zeros((n, n)), np.eye(n)], [-self.Minv @ K, -self.Minv @ self.model.C]])
@@ -823,15 +823,16 @@ def integrate(plant: GroundPlant, y0, dt, R, lift=None, U=None, method="etdrk4",
         raise ValueError("engine='numba' runs one parameter set; use engine='numpy' for stacked plants")
     if method == "waveform" and (stacked or engine == "numba"):
         raise ValueError("method='waveform' runs one parameter set with the numpy engine")
+    kernel = None
     if engine != "numpy" and not stacked and method != "waveform":
         from ._groundkernel import compiled
 
         kernel = compiled(method)
         if kernel is None and engine == "numba":
             raise ImportError("engine='numba' needs numba (pip install 'aircraft_ss[fast]')")
-        if kernel is not None:
-            return _compiled_run(kernel, method, plant, y0, dt, R, lift, U)
     RD = (R[2::2] - R[:-2:2]) / dt  # (N, B, n_ground): secant rate of each step
+    if kernel is not None:
+        return _compiled_run(kernel, method, plant, y0, dt, R, RD, lift, U)
     FT = plant.F.T
     Y0 = np.concatenate([y0[:, :n], y0[:, n:] - R[0] @ FT], axis=-1)
     if method == "etdrk4":
@@ -897,13 +898,13 @@ def rk4(plant: GroundPlant, y0, dt, R, lift=None, U=None, engine="auto"):
     return integrate(plant, y0, dt, R, lift, U, method="rk4", engine=engine)
 
 
-def _compiled_run(kernel, method, plant, y0, dt, R, lift, U):
+def _compiled_run(kernel, method, plant, y0, dt, R, RD, lift, U):
     """:func:`integrate` by the compiled kernels of :mod:`aircraft_ss._groundkernel`."""
     n = plant.model.n
     N = (R.shape[0] - 1) // 2
     B = y0.shape[0]
     R = np.ascontiguousarray(R, dtype=float)
-    RD = np.ascontiguousarray((R[2::2] - R[:-2:2]) / dt)
+    RD = np.ascontiguousarray(RD, dtype=float)
     LIFT = np.zeros(R.shape[:2]) if lift is None else np.ascontiguousarray(
         np.broadcast_to(np.asarray(lift, dtype=float), R.shape[:2]))
     Bu = plant._Bu if U is not None else np.zeros((n, 0))

@@ -98,11 +98,14 @@ def main():
     for name, t, runs in rows:
         per = t / runs / args.duration
         print(f"{name:<38}{t:>9.3f}{t / runs:>11.3f}{per:>12.4f}{per_ref / per:>13.1f}")
-    # how far from the limit: the arithmetic of one ETDRK4 step (its matrix-vector products
-    # and the gear coordinates of its four remainder evaluations) at the rate of one large
-    # numpy matrix product on this machine
+    # how far from the limit: the arithmetic of one ETDRK4 step at the rate of one large numpy
+    # matrix product on this machine. Per step: four m x m products (E, E2 twice, F1 E2), six
+    # of the remainder (Q three times, f1, f2, f3), six of the runway forcing (Ha, Hb, Hc,
+    # twice); per remainder evaluation (four): the true rates (F r) and the strokes and
+    # tyre compressions with their rates (2 g coordinates from n displacements and n rates)
     m, p, g2 = n2, 2 * len(plant.laws) + 1 + len(plant.model.actuators), 2 * len(plant.laws)
-    flops = 2 * (4 * m * m + 6 * p * m + 6 * 3 * m + 4 * 2 * g2 * m)
+    ng, n = len(plant.model.ground_inputs), plant.model.n
+    flops = 2 * (4 * m * m + 6 * p * m + 6 * ng * m + 4 * (n * ng + 2 * g2 * n))
     A = np.random.default_rng(0).normal(size=(2000, 2000))
     t_mm, _ = best(lambda: A @ A, 3)
     rate = 2 * 2000 ** 3 / t_mm
