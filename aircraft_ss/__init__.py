@@ -6,78 +6,69 @@ plants for modal, runway, ride-comfort and active-gear studies. SI units
 throughout; frequencies in rad/s where python-control takes them, in Hz in
 tables and plots.
 
-Submodules: :mod:`~aircraft_ss.runway` (profiles), :mod:`~aircraft_ss.comfort`
-(ISO 2631-1), :mod:`~aircraft_ss.ridecomfort` (random-runway comfort),
-:mod:`~aircraft_ss.transmissibility`, :mod:`~aircraft_ss.active` (active gear),
-:mod:`~aircraft_ss.parametric` (sweeps, populations),
-:mod:`~aircraft_ss.robust` (generalized plant, H2 and H-infinity designs),
-:mod:`~aircraft_ss.sensitivity`, :mod:`~aircraft_ss.fastresponse`.
+The package is built in floors, each importing only from the floors before it:
+:mod:`~aircraft_ss.algorithms` -> :mod:`~aircraft_ss.model` ->
+:mod:`~aircraft_ss.excitation` -> :mod:`~aircraft_ss.analysis` ->
+:mod:`~aircraft_ss.comfort` -> :mod:`~aircraft_ss.active` ->
+:mod:`~aircraft_ss.nonlinear` -> :mod:`~aircraft_ss.reporting`.
+This module is a curated facade over them; nothing is imported until a name
+is first used, so ``import aircraft_ss`` is cheap and has no side effects.
 """
 
-# plotting protocol and labelled pole-zero maps
-from . import active, comfort, plotting, polezero, ridecomfort, robust, runway, transmissibility
-from .description import Description, ModelError, parse_description, read_description
-from .excitation import (
-    landing_impact,
-    runway_frequency_response,
-    runway_geometry,
-    runway_system,
-    taxi,
-    taxi_inputs,
-)
-from .fastresponse import modal_forced_response, modal_frequency_response
+from ._deprecation import lazy_module
+from ._version import __version__ as __version__
 
-# flexible fuselage (beam elements)
-from .flexible import flexible_model
-from .freevibration import damped_modes, free_vibration
-from .modal import ModalResult, modal_analysis
-from .model import VARIANTS, Model, load_model, make_variant, paper_model
-from .parametric import SweepResult, pilot_population, sweep
-from .ridecomfort import random_runway_rms
-from .robust import generalized_plant, h2_design, hinf_design
-from .transmissibility import floor_to_head, runway_to_head, seat_to_head
+_FLOORS = ("algorithms", "model", "excitation", "analysis", "comfort", "active", "nonlinear", "reporting",
+           "plotting", "results")
 
-__version__ = "0.1.0"
+_EXPORTS = {
+    # the floors, as submodules
+    **{floor: "" for floor in _FLOORS},
+    # the model
+    "Description": ".model.description",
+    "ModelError": ".exceptions",
+    "parse_description": ".model.reader",
+    "read_description": ".model.reader",
+    "Model": ".model.core",
+    "VARIANTS": ".model.variants",
+    "make_variant": ".model.variants",
+    "load_model": ".model.shipped",
+    "paper_model": ".model.shipped",
+    "flexible_model": ".model.shipped",
+    "ModalResult": ".model.modal",
+    "modal_analysis": ".model.modal",
+    # fast responses
+    "modal_forced_response": ".algorithms.fastresponse",
+    "modal_frequency_response": ".algorithms.fastresponse",
+    # runway inputs
+    "landing_impact": ".excitation.inputs",
+    "runway_frequency_response": ".excitation.inputs",
+    "runway_geometry": ".excitation.inputs",
+    "runway_system": ".excitation.inputs",
+    "taxi": ".excitation.inputs",
+    "taxi_inputs": ".excitation.inputs",
+    # analyses
+    "damped_modes": ".analysis.freevibration",
+    "free_vibration": ".analysis.freevibration",
+    "floor_to_head": ".analysis.transmissibility",
+    "runway_to_head": ".analysis.transmissibility",
+    "seat_to_head": ".analysis.transmissibility",
+    "SweepResult": ".analysis.sweeps",
+    "sweep": ".analysis.sweeps",
+    "pilot_population": ".analysis.population",
+    # comfort
+    "random_runway_rms": ".comfort.randomrunway",
+    # robust active gear
+    "generalized_plant": ".active.robust",
+    "h2_design": ".active.robust",
+    "hinf_design": ".active.robust",
+    # modules of version 0.1, still importable under these names (deprecated paths)
+    "runway": "",
+    "ridecomfort": "",
+    "robust": "",
+    "transmissibility": "",
+    "polezero": "",
+}
 
-__all__ = [
-    "active",
-    "comfort",
-    "ridecomfort",
-    "robust",
-    "generalized_plant",
-    "h2_design",
-    "hinf_design",
-    "runway",
-    "transmissibility",
-    "plotting",
-    "polezero",
-    "Description",
-    "ModalResult",
-    "Model",
-    "ModelError",
-    "SweepResult",
-    "VARIANTS",
-    "damped_modes",
-    "floor_to_head",
-    "free_vibration",
-    "flexible_model",
-    "landing_impact",
-    "load_model",
-    "make_variant",
-    "modal_analysis",
-    "modal_forced_response",
-    "modal_frequency_response",
-    "paper_model",
-    "parse_description",
-    "pilot_population",
-    "random_runway_rms",
-    "read_description",
-    "runway_frequency_response",
-    "runway_geometry",
-    "runway_system",
-    "runway_to_head",
-    "seat_to_head",
-    "sweep",
-    "taxi",
-    "taxi_inputs",
-]
+__all__ = list(_EXPORTS)
+__getattr__, __dir__ = lazy_module(__name__, _EXPORTS)

@@ -1,40 +1,22 @@
-"""Parameter studies at speed: batched modal sweeps, mode tracking, pilot populations.
+"""Deprecated path of version 0.1: its names moved to :mod:`aircraft_ss.algorithms.eigen`,
+:mod:`aircraft_ss.analysis.population`, :mod:`aircraft_ss.analysis.sweeps`.
 
-This module gathers the two modules of the parameter studies, one concept
-each, under one name:
-
-- :mod:`aircraft_ss.sweeps` -- :func:`sweep`: natural frequencies, damping
-  ratios and (optionally) mass-normalised mode shapes of N variants of a
-  model description, assembled by one vectorised call of
-  :func:`aircraft_ss.assembly.assemble` and solved as one batched LAPACK
-  call, with the columns ordered by mode identity (MAC tracking) for a 1-D
-  ordered sweep; the building blocks :func:`batched_eigh`,
-  :func:`mac_matrix` and :func:`track_modes`;
-- :mod:`aircraft_ss.population` -- :func:`pilot_population`: a Monte Carlo
-  population of pilots (masses and stiffnesses of the occupant bodies and
-  links drawn at random) and the distribution of natural frequencies and of
-  the seat-to-head transmissibility peak; :func:`occupant` and
-  :func:`seat_base_transmissibility` (on
-  :func:`aircraft_ss.transmissibility.base_transmissibility`, the package's
-  one seat-to-head kernel, and its one peak refinement
-  :func:`aircraft_ss.transmissibility.largest_peak`).
+Each name still resolves here, with a ``DeprecationWarning`` naming its new path.
 """
 
-from __future__ import annotations
+from ._deprecation import lazy_module
 
-from .population import PopulationResult, occupant, pilot_population, seat_base_transmissibility
-from .sweeps import SINGULAR as SINGULAR  # the sweeps' constants, still readable here
-from .sweeps import UNITS as UNITS
-from .sweeps import SweepResult, batched_eigh, mac_matrix, sweep, track_modes
+_MOVED = {
+    'PopulationResult': 'aircraft_ss.analysis.population.PopulationResult',
+    'SweepResult': 'aircraft_ss.analysis.sweeps.SweepResult',
+    'batched_eigh': 'aircraft_ss.algorithms.eigen.batched_eigh',
+    'mac_matrix': 'aircraft_ss.algorithms.eigen.mac_matrix',
+    'occupant': 'aircraft_ss.analysis.population.occupant_chain',
+    'pilot_population': 'aircraft_ss.analysis.population.pilot_population',
+    'seat_base_transmissibility': 'aircraft_ss.analysis.population.seat_base_transmissibility',
+    'sweep': 'aircraft_ss.analysis.sweeps.sweep',
+    'track_modes': 'aircraft_ss.algorithms.eigen.track_modes',
+}
 
-__all__ = [
-    "SweepResult",
-    "sweep",
-    "batched_eigh",
-    "mac_matrix",
-    "track_modes",
-    "seat_base_transmissibility",
-    "PopulationResult",
-    "pilot_population",
-    "occupant",
-]
+__all__ = list(_MOVED)
+__getattr__, __dir__ = lazy_module(__name__, {}, _MOVED)

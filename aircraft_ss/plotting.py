@@ -1,24 +1,4 @@
-"""The one plotting protocol of aircraft_ss, and the helpers every figure uses.
-
-Every result class of the package draws itself with ``.plot(..., ax=None)``
-(or ``fig=None`` where it draws several axes) and returns a
-:class:`control.ControlPlot`, python-control's own return type: ``.lines``
-(an array of lists of artists, one list per axes), ``.axes`` (a 2-D array of
-axes), ``.figure`` and ``.legend``. Without ``ax``/``fig`` a new figure is
-made. Axes carry units, frequencies are in Hz, titles are in words with the
-code name in brackets.
-
-The helpers here draw; they never compute physics. Results hand them numbers
-(frequencies in Hz, complex responses, poles with their labels).
-
-- :func:`frequency_grid`: the default frequency grid (rad/s) of every module;
-- :func:`display_scale`: a unit (mm, micrometres, mrad ...) chosen from the data;
-- :func:`bode`: magnitude (with units) and phase in Hz for several curves,
-  the phase of all curves of one figure on consistent branches;
-- :func:`draw_pole_zero_map`: a pole-zero map zoomed on the ride band, with a
-  damping / natural-frequency grid in Hz and mode labels;
-- :func:`singular_value_plot`, :func:`channel_grid`: readable MIMO summaries.
-"""
+"""The plotting protocol: axes, labels with units, Bode and pole-zero drawing, returning ``control.ControlPlot``."""
 
 from __future__ import annotations
 
@@ -28,26 +8,10 @@ from collections.abc import Sequence
 
 import numpy as np
 
-__all__ = [
-    "MAX_CHANNELS",
-    "RIDE_BAND_HZ",
-    "STYLES",
-    "bode",
-    "channel_grid",
-    "control_plot",
-    "display_scale",
-    "draw_pole_zero_map",
-    "frequency_grid",
-    "lever_arms",
-    "new_axes",
-    "phase_branches",
-    "signal_label",
-    "signal_unit",
-    "singular_value_plot",
-]
+from .algorithms.grids import RIDE_BAND_HZ
 
-#: The ride band (Hz) a pole-zero map zooms on by default.
-RIDE_BAND_HZ = (0.1, 40.0)
+__all__ = ['MAX_CHANNELS', 'STYLES', 'bode', 'channel_grid', 'control_plot', 'display_scale', 'draw_pole_zero_map',
+           'lever_arms', 'new_axes', 'phase_branches', 'signal_label', 'signal_unit', 'singular_value_plot']
 
 #: Above this many channels a Bode grid warns and suggests a summary.
 MAX_CHANNELS = 36
@@ -56,35 +20,6 @@ MAX_CHANNELS = 36
 STYLES = (("C0", "-", None), ("C1", "--", None), ("C2", "-.", None), ("C3", ":", None),
           ("C4", "-", "o"), ("C5", "--", "s"), ("C6", "-.", "^"), ("C7", ":", "v"),
           ("C8", "-", "D"), ("C9", "--", "x"), ("k", "-.", "+"), ("0.5", ":", "*"))
-
-
-def frequency_grid(f_min: float = 0.1, f_max: float = 100.0, n: int = 1000) -> np.ndarray:
-    """The package's default frequency grid: ``n`` log-spaced points.
-
-    Parameters
-    ----------
-    f_min, f_max : float, optional
-        Band (Hz), ``0 < f_min < f_max``; default 0.1-100 Hz.
-    n : int, optional
-        Number of points (>= 2), default 1000.
-
-    Returns
-    -------
-    ndarray
-        Angular frequencies (rad/s), increasing, for python-control calls.
-
-    Examples
-    --------
-    >>> w = frequency_grid(1.0, 10.0, 3)
-    >>> [round(float(x / (2 * np.pi)), 6) for x in w]
-    [1.0, 3.162278, 10.0]
-    """
-    f_min, f_max = float(f_min), float(f_max)
-    if not (math.isfinite(f_min) and math.isfinite(f_max) and 0 < f_min < f_max):
-        raise ValueError(f"frequency_grid: need 0 < f_min < f_max (Hz), got {f_min!r}, {f_max!r}")
-    if isinstance(n, bool) or int(n) != n or n < 2:
-        raise ValueError(f"frequency_grid: n must be an integer >= 2, got {n!r}")
-    return 2 * np.pi * np.geomspace(f_min, f_max, int(n))
 
 
 def control_plot(lines, axes, figure=None, legend=None):

@@ -1,10 +1,10 @@
-"""Time aircraft_ss.fastresponse against python-control on the flexible-fuselage plant.
+"""Time aircraft_ss.algorithms.fastresponse against python-control on the flexible-fuselage plant.
 
 Run from the repository root::
 
     python benchmarks/bench_flexible.py [--repeats 3]
 
-The plant is ``aircraft_ss.flexible.flexible_model().to_statespace()``: 46 DOF
+The plant is ``aircraft_ss.model.shipped.flexible_model().to_statespace()``: 46 DOF
 (92 states; ten beam elements, pilot and three passengers), 6 inputs. Cases
 (best of ``--repeats`` runs each, wall clock, ``time.perf_counter``):
 
@@ -26,8 +26,13 @@ import time
 import control
 import numpy as np
 
-from aircraft_ss.fastresponse import COND_MAX, eigenvector_condition, modal_forced_response, modal_frequency_response
-from aircraft_ss.flexible import flexible_model
+from aircraft_ss.algorithms.fastresponse import (
+    COND_MAX,
+    eigenvector_condition,
+    modal_forced_response,
+    modal_frequency_response,
+)
+from aircraft_ss.model.shipped import flexible_model
 
 
 def rel_err(a, b):

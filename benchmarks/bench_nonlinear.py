@@ -25,9 +25,10 @@ import time
 
 import numpy as np
 
-from aircraft_ss import paper_model, runway
-from aircraft_ss._groundkernel import compiled
+from aircraft_ss import paper_model
+from aircraft_ss.excitation import profiles as runway
 from aircraft_ss.nonlinear import GroundPlant, integrate, runway_inputs, taxi_reference
+from aircraft_ss.nonlinear._kernels import compiled
 
 
 def best(fun, repeats):

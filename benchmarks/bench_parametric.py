@@ -8,7 +8,7 @@ The sweep varies the seat-suspension stiffness ``k_fs`` and the head mass
 ``m_h`` of the 11-DOF paper model together (a 1-D ordered path), and computes
 the natural frequencies
 
-- with :func:`aircraft_ss.parametric.sweep` (one batched assembly, one batched
+- with :func:`aircraft_ss.analysis.sweeps.sweep` (one batched assembly, one batched
   eigensolver call; no tracking, no damping, then with tracking);
 - with a plain loop of ``scipy.linalg.eigh(K, M)`` over models rebuilt one at
   a time by ``Model.with_values`` -- timed on a subset (``--loop`` variants,
@@ -30,8 +30,9 @@ import numpy as np
 import scipy.linalg
 
 from aircraft_ss import paper_model
-from aircraft_ss.assembly import assemble, parameter_matrix
-from aircraft_ss.parametric import sweep
+from aircraft_ss.analysis.sweeps import sweep
+from aircraft_ss.model.assembly import assemble
+from aircraft_ss.model.description import parameter_matrix
 
 
 def best_of(repeat, func):

@@ -1,4 +1,4 @@
-"""Time aircraft_ss.fastresponse against python-control on the 22-state plant.
+"""Time aircraft_ss.algorithms.fastresponse against python-control on the 22-state plant.
 
 Run from the repository root::
 
@@ -31,7 +31,7 @@ import time
 import control
 import numpy as np
 
-from aircraft_ss.fastresponse import (
+from aircraft_ss.algorithms.fastresponse import (
     COND_MAX,
     eigenvector_condition,
     modal_forced_response,
@@ -131,7 +131,8 @@ def main(argv=None):
         # the issue's case: a 100 s taxi run at 1 kHz over an ISO 8608 class C
         # runway at 10 m/s, aircraft_ss.taxi (delayed inputs built and the
         # plant run) against control.forced_response of the same inputs
-        from aircraft_ss import paper_model, runway, taxi
+        from aircraft_ss import paper_model, taxi
+        from aircraft_ss.excitation import profiles as runway
 
         model = paper_model()
         profile = runway.iso8608("C", 1010.0, seed=1, spacing=0.01)

@@ -44,10 +44,26 @@ myst_heading_anchors = 3
 html_theme = "alabaster"
 
 
+#: Floors of the package, in import order (README, Layout).
+FLOORS = ("algorithms", "model", "excitation", "analysis", "comfort", "active", "nonlinear", "roughness",
+          "reporting")
+
+
+def _is_shim(name):
+    module = importlib.import_module(f"aircraft_ss.{name}")
+    return hasattr(module, "_MOVED") and not getattr(module, "_EXPORTS", None)
+
+
 def public_modules():
-    """Names of the public modules of the package (no leading underscore)."""
-    return sorted(m.name for m in pkgutil.iter_modules(aircraft_ss.__path__)
-                  if not m.name.startswith("_"))
+    """Dotted names (below ``aircraft_ss``) of the public modules, recursively, floors first.
+
+    The deprecated module paths of version 0.1 are left out: each resolves to
+    a documented name of its floor.
+    """
+    names = [m.name.removeprefix("aircraft_ss.") for m in pkgutil.walk_packages(aircraft_ss.__path__, "aircraft_ss.")]
+    names = [n for n in names if not any(part.startswith("_") for part in n.split(".")) and not _is_shim(n)]
+    floor = {f: i for i, f in enumerate(FLOORS)}
+    return sorted(names, key=lambda n: (floor.get(n.split(".")[0], -1), n.count("."), n))
 
 
 def public_names(module):
@@ -70,7 +86,7 @@ def _defined_elsewhere(module, name):
 def gathered_names(module, modules):
     """Full names of the public names of a gathering module, by the module defining each.
 
-    A gathering module (``aircraft_ss.active``, ``aircraft_ss.parametric``)
+    A gathering module (``aircraft_ss.active``, ``aircraft_ss.analysis.sweeps``)
     only re-exports names of the modules that own them: its section lists them
     with links to their documentation there, instead of documenting them twice.
     Empty for any other module.
@@ -91,13 +107,18 @@ def gathered_names(module, modules):
     return out
 
 
+def _all_modules():
+    return [importlib.import_module(f"aircraft_ss.{m}") for m in public_modules()]
+
+
 def api_text():
     """The reStructuredText of the API page, one section per module."""
     parts = []
     modules = [importlib.import_module(f"aircraft_ss.{name}") for name in public_modules()]
     for name, module in zip(public_modules(), modules):
         full = f"aircraft_ss.{name}"
-        parts += [name, "-" * len(name), "", f".. automodule:: {full}",
+        underline = "-" if "." not in name and hasattr(module, "__path__") else "~"
+        parts += [full, underline * len(full), "", f".. automodule:: {full}",
                   "   :no-members:", "", f".. currentmodule:: {full}", "", ".. autosummary::", ""]
         gathered = gathered_names(module, modules)
         if gathered:
@@ -132,7 +153,7 @@ def _resolve_gathered(app, env, node, contnode):
         module, name = node.get("py:module") or "", target
     if not module.startswith("aircraft_ss."):
         return None
-    modules = [importlib.import_module(f"aircraft_ss.{m}") for m in public_modules()]
+    modules = _all_modules()
     gathered = gathered_names(importlib.import_module(module), modules) if module in (
         m.__name__ for m in modules) else {}
     if name not in gathered:

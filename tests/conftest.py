@@ -16,7 +16,7 @@ def model():
 def table2():
     import numpy as np
 
-    from aircraft_ss.model import paper_results
+    from aircraft_ss.model.shipped import paper_results
 
     return np.asarray(paper_results()["table2"]["frequencies_hz"])
 

@@ -20,15 +20,19 @@ import pytest
 
 from aircraft_ss import comfort, load_model, paper_model
 from aircraft_ss.active import bump_run, compare, lqg_design, lqr_design, skyhook_design
-from aircraft_ss.cli import main
+from aircraft_ss.analysis.freevibration import free_vibration
+from aircraft_ss.analysis.population import occupant_chain, pilot_population, seat_base_transmissibility
+from aircraft_ss.analysis.sweeps import sweep
+from aircraft_ss.analysis.transmissibility import floor_to_head, runway_to_head, seat_to_head
+from aircraft_ss.comfort.randomrunway import random_runway_rms
+from aircraft_ss.comfort.speeds import comfort_speed_sweep
+from aircraft_ss.comfort.verdict import band_check
+from aircraft_ss.exceptions import ModelError
 from aircraft_ss.excitation import runway_geometry
-from aircraft_ss.freevibration import free_vibration
-from aircraft_ss.model import ModelError
-from aircraft_ss.parametric import occupant, pilot_population, seat_base_transmissibility, sweep
-from aircraft_ss.ridecomfort import band_check, comfort_speed_sweep, random_runway_rms
-from aircraft_ss.sensitivity import frequency_sensitivities, parameter_derivatives
-from aircraft_ss.statespace import floor_outputs, output_groups
-from aircraft_ss.transmissibility import floor_to_head, runway_to_head, seat_to_head
+from aircraft_ss.model.naming import floor_outputs
+from aircraft_ss.model.sensitivity import frequency_sensitivities, parameter_derivatives
+from aircraft_ss.model.statespace import output_groups
+from aircraft_ss.reporting.cli import main
 
 ROOT = Path(__file__).resolve().parents[1]
 RENAMED = ROOT / "docs" / "examples" / "renamed.toml"
@@ -247,8 +251,8 @@ def test_two_occupants_populations_and_sweeps(two, model):
     paper = pilot_population(model, 40, seed=7)
     assert pax.seat == "px_s" and pax.head == "px_h"
     np.testing.assert_allclose(pax.peak_frequency_hz, paper.peak_frequency_hz, rtol=1e-9)
-    assert occupant(two, "passenger")[1][-1] == "px_h"
-    assert occupant(two)[0] == "y_s"
+    assert occupant_chain(two, "passenger")[1][-1] == "px_h"
+    assert occupant_chain(two)[0] == "y_s"
     res = sweep(two, {"links.px_seat_suspension.k": np.array([2.0e4, 3.1e4, 4.0e4])})
     assert np.isfinite(res.frequencies_hz).all()
     free = free_vibration(two, duration=0.2, n_samples=21)

@@ -7,14 +7,11 @@ the signature that it does not list.  ``self``/``cls`` are not parameters; a
 ``*args`` or ``**kwargs`` is listed as ``*args`` / ``**kwargs``.
 """
 
-import importlib
 import inspect
-import pkgutil
 import re
 
 import pytest
-
-import aircraft_ss
+from _package import MIN_PUBLIC_MODULES, public_modules
 
 _HEADER = re.compile(r"^(\w[\w ]*)\n-{3,}$", re.MULTILINE)
 
@@ -65,10 +62,9 @@ def _missing(func, doc) -> list:
 def _public_callables():
     """(qualified name, callable, docstring) of every public function and method."""
     seen = set()
-    for info in sorted(pkgutil.iter_modules(aircraft_ss.__path__), key=lambda m: m.name):
-        if info.name.startswith("_"):
-            continue
-        module = importlib.import_module(f"aircraft_ss.{info.name}")
+    modules = public_modules()
+    assert len(modules) >= MIN_PUBLIC_MODULES, f"the walk found only {len(modules)} modules"
+    for module in modules:
         names = getattr(module, "__all__", None)
         if names is None:                       # no __all__: the public names defined there
             names = [n for n, v in vars(module).items()
@@ -99,8 +95,9 @@ _CALLABLES = list(_public_callables())
 
 def test_the_walk_finds_the_public_api():
     names = {q for q, _, _ in _CALLABLES}
-    assert "aircraft_ss.model.load_model" in names
-    assert "aircraft_ss.model.Model.to_statespace" in names
+    assert "aircraft_ss.model.shipped.load_model" in names
+    assert "aircraft_ss.model.core.Model.to_statespace" in names
+    assert "aircraft_ss.nonlinear.scenarios.landing" in names or "aircraft_ss.nonlinear.scenarios.landing_run" in names
     assert len(names) > 100
 
 

@@ -1,53 +1,220 @@
-"""No module of the package imports a private name of another.
+"""The floors of the package: who may import whom, read from the source of every module.
 
-A helper that two modules need is a public function of the module that owns
-the concept, or lives in ``aircraft_ss/_checks.py``, the one shared internal
-module (see its docstring). Read from the source, so a lazy import inside a
-function counts too.
+Each floor imports only from the floors before it (imports inside functions
+count; only ``if TYPE_CHECKING:`` blocks are exempt), no module imports a
+private name of another floor, and no two modules import each other, directly
+or round a circle. The walk is recursive over the whole package, and it must
+find at least as many modules as the package has today, so that a move into a
+new subpackage cannot silently shrink it.
 """
+
+from __future__ import annotations
 
 import ast
 from pathlib import Path
 
+import pytest
+
 import aircraft_ss
 
 PACKAGE = Path(aircraft_ss.__file__).parent
-SHARED = {"_checks"}                 # the shared internal module: importing from it is the rule
-#: Imports that the occupant-roles (topology) work replaces; empty once it is in.
-BEING_REPLACED = {"model._occupant_bodies"}
+
+#: The floors in order; a module may import from its own floor and those before it.
+#: ``plotting`` and ``results`` sit beside ``algorithms`` and may also import the
+#: model's naming (labels and units of signals).
+FLOORS = ("base", "algorithms", "model", "excitation", "analysis", "comfort", "active", "nonlinear",
+          "roughness", "reporting")
+BASE = {"_checks", "exceptions", "_limits", "_deprecation", "_version"}
+BESIDE_ALGORITHMS = {"plotting", "results"}
+#: What plotting and results may take from the model floor.
+PLOTTING_MAY_IMPORT = {"model.naming", "model.units"}
+#: Deprecated paths of version 0.1 (module shims) and the facade: they point anywhere.
+FACADES = {"__init__", "__main__"}
+
+#: Fewest modules the walk must see (today's count, rounded down).
+MIN_MODULES = 90
+#: Largest module, lines.
+MAX_LINES = 900
 
 
-def private_imports(path: Path) -> list[str]:
-    """``module: name`` of every private name ``path`` takes from another package module."""
+def module_name(path: Path) -> str:
+    parts = path.relative_to(PACKAGE).with_suffix("").parts
+    return ".".join(parts)
+
+
+def all_modules() -> dict[str, Path]:
+    return {module_name(p): p for p in sorted(PACKAGE.rglob("*.py"))}
+
+
+def is_shim(path: Path) -> bool:
+    """A deprecated module path of version 0.1: a ``lazy_module`` over ``_MOVED`` names only."""
+    return path.parent == PACKAGE and "_MOVED = {" in path.read_text(encoding="utf-8")
+
+
+def floor_of(mod: str) -> str:
+    top = mod.split(".")[0]
+    if top in BASE:
+        return "base"
+    if top in BESIDE_ALGORITHMS:
+        return "algorithms"
+    return top
+
+
+def _type_checking_nodes(tree) -> set[int]:
+    skip = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.If) and "TYPE_CHECKING" in ast.unparse(node.test):
+            for child in node.body:
+                skip.update(id(n) for n in ast.walk(child))
+    return skip
+
+
+def resolve(mod: str, is_package: bool, level: int, target: str | None) -> str:
+    """Absolute module (without ``aircraft_ss.``) of a relative import in ``mod``."""
+    parts = mod.split(".")
+    base = parts if is_package else parts[:-1]
+    if level - 1 > len(base):
+        raise ValueError(f"{mod}: relative import beyond the package")
+    base = base[: len(base) - (level - 1)]
+    return ".".join(base + ([target] if target else []))
+
+
+def imports_of(path: Path) -> list[tuple[str, str, int]]:
+    """(imported module, imported name or '', line) of every package import, TYPE_CHECKING excluded."""
+    mod = module_name(path)
+    is_package = path.name == "__init__.py"
+    if is_package:
+        mod = mod.removesuffix(".__init__") if mod != "__init__" else ""
     tree = ast.parse(path.read_text(encoding="utf-8"))
-    modules = {}                     # local alias -> package module imported as a whole
-    found = []
+    skip = _type_checking_nodes(tree)
+    out = []
     for node in ast.walk(tree):
-        if isinstance(node, ast.ImportFrom) and node.level == 1:
-            source = node.module or ""
+        if id(node) in skip:
+            continue
+        if isinstance(node, ast.ImportFrom):
+            if node.level:
+                target = resolve(mod, is_package, node.level, node.module)
+            elif node.module and (node.module == "aircraft_ss" or node.module.startswith("aircraft_ss.")):
+                target = node.module.removeprefix("aircraft_ss").lstrip(".")
+            else:
+                continue
             for alias in node.names:
-                if not source:       # from . import runway as _runway
-                    modules[alias.asname or alias.name] = alias.name
-                elif alias.name.startswith("_") and source not in SHARED and source != path.stem:
-                    found.append(f"{path.stem}: {source}.{alias.name}")
-    for node in ast.walk(tree):
-        if (isinstance(node, ast.Attribute) and isinstance(node.value, ast.Name)
-                and node.value.id in modules and node.attr.startswith("_")
-                and not node.attr.startswith("__") and modules[node.value.id] not in SHARED):
-            found.append(f"{path.stem}: {modules[node.value.id]}.{node.attr}")
+                sub = f"{target}.{alias.name}".lstrip(".")
+                if (PACKAGE / (sub.replace(".", "/") + ".py")).exists() or (PACKAGE / sub.replace(".", "/")).is_dir():
+                    out.append((sub, "", node.lineno))       # a module imported as a name
+                else:
+                    out.append((target, alias.name, node.lineno))
+        elif isinstance(node, ast.Import):
+            for alias in node.names:
+                if alias.name.startswith("aircraft_ss."):
+                    out.append((alias.name.removeprefix("aircraft_ss."), "", node.lineno))
+    return out
+
+
+def checked_modules():
+    return {m: p for m, p in all_modules().items() if m.split(".")[-1] not in FACADES and not is_shim(p)}
+
+
+def test_the_walk_sees_the_whole_package():
+    mods = all_modules()
+    assert len(mods) >= MIN_MODULES, f"only {len(mods)} modules found: the walk lost a subpackage"
+    assert any("." in m for m in mods), "no module inside a subpackage: the walk is not recursive"
+
+
+@pytest.mark.parametrize("source", [
+    "from ..comfort.iso2631 import evaluate\n",
+    "def f():\n    from ..comfort import iso2631\n",
+])
+def test_the_layer_check_catches_an_upward_import(tmp_path, source):
+    # a model-floor module importing the comfort floor, at module level or inside a function
+    fake = PACKAGE / "model" / "_upward_probe.py"
+    fake.write_text(source)
+    try:
+        found = layer_violations({"model._upward_probe": fake})
+    finally:
+        fake.unlink()
+    assert found and "model._upward_probe" in found[0]
+
+
+def layer_violations(mods) -> list[str]:
+    order = {f: i for i, f in enumerate(FLOORS)}
+    found = []
+    for mod, path in mods.items():
+        mine = floor_of(mod)
+        for target, _, line in imports_of(path):
+            if not target:
+                found.append(f"{mod}:{line} imports the top-level facade")
+                continue
+            theirs = floor_of(target)
+            if mine == "algorithms" and mod.split(".")[0] in BESIDE_ALGORITHMS and theirs == "model":
+                if target in PLOTTING_MAY_IMPORT:
+                    continue
+            if order[theirs] > order[mine]:
+                found.append(f"{mod}:{line} ({mine}) imports {target} ({theirs})")
     return found
 
 
-def test_the_check_finds_private_imports(tmp_path):
-    src = tmp_path / "mod.py"
-    src.write_text("from .runway import _class_level, iso8608\nfrom ._checks import number\n"
-                   "from . import runway as _r\n\ndef f():\n    from .model import _hidden\n"
-                   "    return _r._private(1)\n")
-    assert sorted(private_imports(src)) == ["mod: model._hidden", "mod: runway._class_level",
-                                            "mod: runway._private"]
+def test_every_import_points_down_the_floors():
+    found = layer_violations(checked_modules())
+    assert not found, "imports against the floors:\n" + "\n".join(found)
 
 
-def test_no_module_imports_a_private_name_of_another():
-    found = [f for path in sorted(PACKAGE.glob("*.py")) for f in private_imports(path)
-             if f.split(": ")[1] not in BEING_REPLACED]
-    assert not found, "private names imported across modules: " + ", ".join(found)
+def test_no_private_name_crosses_a_floor():
+    found = []
+    for mod, path in checked_modules().items():
+        for target, name, line in imports_of(path):
+            if name.startswith("_") and not name.startswith("__") and floor_of(target) != floor_of(mod):
+                found.append(f"{mod}:{line} takes {target}.{name}")
+            if not name and target.split(".")[-1].startswith("_") and floor_of(target) != floor_of(mod) \
+                    and target.split(".")[0] not in BASE:
+                found.append(f"{mod}:{line} imports the private module {target}")
+    assert not found, "private names imported across floors:\n" + "\n".join(found)
+
+
+def test_no_import_circle():
+    mods = checked_modules()
+    graph = {}
+    for mod, path in mods.items():
+        deps = set()
+        for target, _, _ in imports_of(path):
+            if target in mods and target != mod:
+                deps.add(target)
+        graph[mod] = deps
+    # Tarjan's strongly connected components
+    index, low, stack, on, circles = {}, {}, [], set(), []
+
+    def visit(v):
+        index[v] = low[v] = len(index)
+        stack.append(v)
+        on.add(v)
+        for w in graph[v]:
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in on:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            comp = []
+            while True:
+                w = stack.pop()
+                on.discard(w)
+                comp.append(w)
+                if w == v:
+                    break
+            if len(comp) > 1:
+                circles.append(sorted(comp))
+
+    for v in graph:
+        if v not in index:
+            visit(v)
+    assert not circles, f"import circles: {circles}"
+
+
+def test_no_module_is_a_giant():
+    big = {m: n for m, p in all_modules().items() if (n := len(p.read_text(encoding="utf-8").splitlines())) > MAX_LINES}
+    assert not big, f"modules over {MAX_LINES} lines: {big}"
+
+
+def test_at_least_five_floors():
+    floors = {p.parent.name for p in PACKAGE.rglob("__init__.py") if p.parent != PACKAGE}
+    assert len(floors & set(FLOORS)) >= 5, floors

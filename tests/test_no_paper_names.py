@@ -11,6 +11,7 @@ import re
 from pathlib import Path
 
 import pytest
+from _package import MIN_PUBLIC_MODULES, module_paths
 
 import aircraft_ss
 
@@ -78,7 +79,12 @@ def f(model, head="y_h"):
     assert paper_names_in('SEAT = "y_s_ddot"') == [(1, "y_s")]
 
 
-@pytest.mark.parametrize("path", sorted(PACKAGE.glob("*.py")), ids=lambda p: p.name)
+def test_the_walk_enters_every_floor():
+    assert len(module_paths()) >= MIN_PUBLIC_MODULES
+    assert {p.parent.name for p in module_paths()} >= {"model", "nonlinear", "comfort", "active"}
+
+
+@pytest.mark.parametrize("path", module_paths(), ids=lambda p: str(p.relative_to(PACKAGE)))
 def test_no_paper_dof_name_in_package_code(path):
     found = paper_names_in(path.read_text(encoding="utf-8"), strings=path.name not in PAPER_PROSE)
     assert not found, f"{path.name}: paper DOF names in code: {found}"

@@ -4,9 +4,7 @@ The notebooks' figures are checked by tests/test_notebooks.py with the same
 checks (tests/_figure_checks.py).
 """
 
-import importlib
 import inspect
-import pkgutil
 import warnings
 
 import matplotlib
@@ -19,20 +17,14 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 import scipy.signal
+from _package import public_modules
 
 import aircraft_ss
 from aircraft_ss import paper_model
-from aircraft_ss.freevibration import damped_modes, free_vibration_study
-from aircraft_ss.plotting import (
-    MAX_CHANNELS,
-    bode,
-    channel_grid,
-    display_scale,
-    frequency_grid,
-    phase_branches,
-    singular_value_plot,
-)
-from aircraft_ss.polezero import ZERO_LIMIT, channel_zeros, pole_zero_map
+from aircraft_ss.algorithms.grids import frequency_grid
+from aircraft_ss.analysis.freevibration import damped_modes, free_vibration_study
+from aircraft_ss.analysis.polezero import ZERO_LIMIT, channel_zeros, pole_zero_map
+from aircraft_ss.plotting import MAX_CHANNELS, bode, channel_grid, display_scale, phase_branches, singular_value_plot
 
 
 @pytest.fixture(scope="module")
@@ -220,7 +212,7 @@ def test_bode_of_a_known_oscillator():
 
 
 def test_frequency_grid_is_the_default_everywhere():
-    from aircraft_ss.transmissibility import DEFAULT_OMEGA
+    from aircraft_ss.analysis.transmissibility import DEFAULT_OMEGA
 
     np.testing.assert_array_equal(DEFAULT_OMEGA, frequency_grid())
     f = frequency_grid() / (2 * np.pi)
@@ -292,7 +284,8 @@ def test_free_vibration_scales_and_words(model):
 
 
 def test_iso2631_plots_and_third_octaves(model):
-    from aircraft_ss import comfort, runway
+    from aircraft_ss import comfort
+    from aircraft_ss.excitation import profiles as runway
     from aircraft_ss.excitation import taxi
 
     profile = runway.iso8608("C", 300.0, seed=2, spacing=0.02)
@@ -376,8 +369,10 @@ def test_sweep_plot_colours_legend_and_dofs(model):
 
 def _instances(model):
     """One instance of every result class with a plot method, and how to call it."""
-    from aircraft_ss import active, comfort, parametric, ridecomfort, runway, sensitivity
-    from aircraft_ss.polezero import PoleZeroMap
+    from aircraft_ss import active, comfort
+    from aircraft_ss.analysis.polezero import PoleZeroMap
+    from aircraft_ss.excitation import profiles as runway
+    from aircraft_ss.model import sensitivity
 
     t = np.arange(0.0, 10.0, 1e-3)
     cmp = active.compare(model, [active.skyhook_design(model)], [active.rough_run(model, duration=2.0)])
@@ -389,12 +384,12 @@ def _instances(model):
         "PoleZeroMap": damped_modes(model).pole_zero_map(),
         "Transmissibility": aircraft_ss.seat_to_head(model),
         "ComfortResult": comfort.evaluate(t, np.sin(2 * np.pi * 5 * t), settle=1.0),
-        "RandomRunwayResult": ridecomfort.random_runway_rms(model, "C", 10.0),
-        "SpeedSweepResult": ridecomfort.comfort_speed_sweep(model, ("C",), [5.0, 10.0]),
+        "RandomRunwayResult": aircraft_ss.comfort.random_runway_rms(model, "C", 10.0),
+        "SpeedSweepResult": aircraft_ss.comfort.comfort_speed_sweep(model, ("C",), [5.0, 10.0]),
         "Profile": runway.sine(0.01, 2.0, 10.0),
         "ComparisonResult": cmp,
-        "SweepResult": parametric.sweep(model, {"k_fs": np.linspace(2e4, 6e4, 4)}),
-        "PopulationResult": parametric.pilot_population(model, 30, seed=1),
+        "SweepResult": aircraft_ss.analysis.sweep(model, {"k_fs": np.linspace(2e4, 6e4, 4)}),
+        "PopulationResult": aircraft_ss.analysis.pilot_population(model, 30, seed=1),
         "SensitivityResult": sensitivity.frequency_sensitivities(model),
         **_ground_instances(model),
         "_unused": PoleZeroMap,
@@ -403,31 +398,30 @@ def _instances(model):
 
 def _ground_instances(model):
     """The nonlinear-gear result classes, from short runs (a few hundred RK4 steps each)."""
-    from aircraft_ss import active, runway
-    from aircraft_ss.gear import G, drop_test
-    from aircraft_ss.groundcontrol import compare_designs
-    from aircraft_ss.nonlinear import GroundPlant, compare_landings, landing, monte_carlo
+    from aircraft_ss import active
+    from aircraft_ss.excitation import profiles as runway
+    from aircraft_ss.model.gearlaws import G
+    from aircraft_ss.nonlinear import GroundPlant, compare_landings, landing_run, monte_carlo
+    from aircraft_ss.nonlinear.closedloop import compare_nonlinear
+    from aircraft_ss.nonlinear.droptest import drop_test
 
     plant = GroundPlant(model)
     law = plant.laws[1]
     rough = [runway.iso8608("C", 20.0, seed=s) for s in (1, 2, 3)]
-    cmp = compare_designs(plant, [active.skyhook_design(model)], rough[0], 10.0, 1.0, dt=1e-3)
+    cmp = compare_nonlinear(plant, [active.skyhook_design(model)], rough[0], 10.0, 1.0, dt=1e-3)
     return {
         "DropTest": drop_test(law.strut, law.tyre, law.static_load / G, 260.0, 3.0, duration=0.05),
-        "GroundRun": landing(plant, 2.0, duration=0.1),
+        "GroundRun": landing_run(plant, 2.0, duration=0.1),
         "MonteCarloResult": monte_carlo(plant, rough, 10.0, duration=0.3, batch=2, engine="numpy"),
         "LinearComparison": compare_landings(plant, [0.5, 1.0], duration=0.1),
-        "ActiveComparison": cmp,
+        "NonlinearComparison": cmp,
         "ClosedLoopRun": cmp.runs[0],
     }
 
 
 def _result_classes():
     found = {}
-    for info in pkgutil.iter_modules(aircraft_ss.__path__):
-        if info.name.startswith("_"):
-            continue
-        mod = importlib.import_module(f"aircraft_ss.{info.name}")
+    for mod in public_modules():
         for name, obj in inspect.getmembers(mod, inspect.isclass):
             if obj.__module__ == mod.__name__ and not name.startswith("_") and \
                     callable(getattr(obj, "plot", None)):
@@ -468,7 +462,7 @@ def test_every_result_class_plots_into_given_axes_and_returns_a_controlplot(mode
 
 
 def test_every_report_figure_passes_the_checks(tmp_path, monkeypatch, model):
-    from aircraft_ss import report
+    from aircraft_ss.reporting import report
 
     drawn = {}
 

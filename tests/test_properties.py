@@ -7,7 +7,7 @@ hold for every valid model: bitwise symmetry of M, C, K; positive definite M
 and K; mass-normalised modes; a uniform runway rise lifting everything by
 exactly that much; a stable damped plant; and the fast responses agreeing
 with python-control within the bound they state
-(:data:`aircraft_ss.fastresponse.AGREEMENT`, with ``NEAR_POLE`` and ``SPREAD``).
+(:data:`aircraft_ss.algorithms.fastresponse.AGREEMENT`, with ``NEAR_POLE`` and ``SPREAD``).
 """
 
 import warnings
@@ -22,9 +22,15 @@ from hypothesis import HealthCheck, given, settings  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402
 
 from aircraft_ss import paper_model  # noqa: E402
-from aircraft_ss.description import parse_description  # noqa: E402
-from aircraft_ss.fastresponse import AGREEMENT, NEAR_POLE, SPREAD, modal_forced_response, modal_frequency_response  # noqa: E402
+from aircraft_ss.algorithms.fastresponse import (  # noqa: E402
+    AGREEMENT,
+    NEAR_POLE,
+    SPREAD,
+    modal_forced_response,
+    modal_frequency_response,
+)
 from aircraft_ss.model import Model  # noqa: E402
+from aircraft_ss.model.reader import parse_description  # noqa: E402
 
 # fast and reproducible: a few derandomized examples per property (no global profile, so
 # other hypothesis tests keep their own settings)
@@ -195,7 +201,7 @@ def test_forced_response_bound_on_the_two_known_hard_cases():
 
 
 @pytest.mark.xfail(strict=True, reason="known limit of the modal route, documented at "
-                   "aircraft_ss.fastresponse.AGREEMENT: a lightly damped pole of a very stiff chain")
+                   "aircraft_ss.algorithms.fastresponse.AGREEMENT: a lightly damped pole of a very stiff chain")
 def test_modal_frequency_response_near_a_lightly_damped_pole_of_a_stiff_chain():
     mass = [0.1, 665.4775043283998, 665.4775043283998, 1000.0, 0.1]
     k = [1e7, 1e7, 100.0, 573.4284684489274, 1e7]

@@ -4,9 +4,10 @@ import numpy as np
 import pytest
 
 from aircraft_ss import paper_model
-from aircraft_ss.cli import main
-from aircraft_ss.description import ModelError, parse_description, read_description
+from aircraft_ss.exceptions import ModelError
 from aircraft_ss.model import Model
+from aircraft_ss.model.reader import parse_description, read_description
+from aircraft_ss.reporting.cli import main
 
 
 def _paper_text():
@@ -96,14 +97,14 @@ def test_modes_with_an_empty_model_name_is_an_error(capsys):
 
 
 def test_iso8608_refuses_a_profile_too_large_before_allocating():
-    from aircraft_ss import runway
+    from aircraft_ss.excitation import profiles as runway
 
     with pytest.raises(ValueError, match=r"spacing = 1e-07 m over a length of 100 m would need 1e\+09"):
         runway.iso8608("C", 100, spacing=1e-7)
 
 
 def test_iso8608_seed_type():
-    from aircraft_ss import runway
+    from aircraft_ss.excitation import profiles as runway
 
     with pytest.raises(ValueError, match="seed must be None, a non-negative integer"):
         runway.iso8608("C", 100, seed="abc")
@@ -113,7 +114,7 @@ def test_iso8608_seed_type():
 
 
 def test_from_csv_limits_and_encoding(tmp_path):
-    from aircraft_ss import runway
+    from aircraft_ss.excitation import profiles as runway
 
     f = tmp_path / "p.csv"
     f.write_text("distance,height\n0,0\n10,0.01\n20,0\n")
@@ -126,7 +127,7 @@ def test_from_csv_limits_and_encoding(tmp_path):
 
 
 def test_taxi_at_a_crawl_is_refused_with_the_size():
-    from aircraft_ss import runway
+    from aircraft_ss.excitation import profiles as runway
     from aircraft_ss.excitation import taxi
 
     bump = runway.one_minus_cosine(0.05, 5.0, total_length=60.0)
@@ -146,7 +147,7 @@ def test_comfort_cli_at_a_crawl_is_one_line(capsys):
 def test_taxi_step_beyond_nyquist_is_an_error_and_coarse_steps_warn():
     import warnings
 
-    from aircraft_ss import runway
+    from aircraft_ss.excitation import profiles as runway
     from aircraft_ss.excitation import taxi
 
     model = paper_model()

@@ -6,8 +6,8 @@ import control
 import numpy as np
 import pytest
 
-from aircraft_ss._solvers import lqe, lqr
 from aircraft_ss.active import active_plant, lqg_design, lqr_cost, lqr_design, skyhook_design
+from aircraft_ss.algorithms.riccati import lqe, lqr
 
 HAVE_SLYCOT = importlib.util.find_spec("slycot") is not None
 

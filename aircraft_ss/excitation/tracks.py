@@ -1,0 +1,188 @@
+"""Two runway tracks: left and right main tyres on partly correlated random profiles.
+
+A random runway is a two-dimensional surface; the left and right main tyres,
+``2 l_l`` apart, roll on two parallel tracks of it, and the nose tyre on the
+centre line between them (as :func:`aircraft_ss.excitation.taxi` with
+``tracks=2`` models it, on the mean of the two). For a homogeneous and
+isotropic surface whose track spectrum is ``G_d(n) ~ n^-w`` the cross
+spectrum of two parallel tracks a distance ``d`` apart is real and equals
+``rho(n) G_d(n)`` with the coherence function
+
+    rho(n) = 2^(1 - nu) / Gamma(nu) * z^nu K_nu(z),   z = 2 pi n d,   nu = w / 2
+
+(K_nu the modified Bessel function of the second kind), so ``rho -> 1`` for
+wavelengths long against ``d`` and ``rho -> 0`` for short ones; for the ISO
+8608 waviness ``w = 2``, ``rho = z K_1(z)``. Reference: "The description of
+road surface roughness", Journal of Sound and Vibration 31(2), 1973, 175-183
+(the isotropic surface model).
+
+:func:`isotropic_coherence`
+    ``rho(n)`` for a track separation;
+:func:`two_track_profiles`
+    a pair of correlated ISO 8608 profiles (left, right) for simulations;
+:func:`two_track_rms`
+    the analytic (spectral) r.m.s. responses and ISO 2631-1 ``a_w`` of a
+    taxi on two tracks, identical, independent or isotropically correlated.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from scipy import special
+
+from .._checks import positive
+from .profiles import DEFAULT_SPACING, ISO8608_BAND, ISO8608_N0, Profile, iso8608_level, profile_grid
+
+__all__ = ["COHERENCES", "isotropic_coherence", "track_coherence", "two_track_profiles"]
+
+#: Named coherence models between the two tracks.
+COHERENCES = ("isotropic", "identical", "independent")
+
+
+def isotropic_coherence(n, separation, waviness=2.0) -> np.ndarray:
+    """Coherence of two parallel tracks of an isotropic random surface.
+
+    Parameters
+    ----------
+    n : float or array_like
+        Spatial frequencies (cycle/m), >= 0.
+    separation : float
+        Distance between the tracks (m), >= 0.
+    waviness : float, optional
+        Exponent ``w`` of the track spectrum ``G_d(n) ~ n^-w`` (-), > 0;
+        default 2 (ISO 8608).
+
+    Returns
+    -------
+    ndarray
+        ``rho(n)`` (-), the cross spectrum over the track spectrum, in [0, 1].
+
+    Examples
+    --------
+    >>> from aircraft_ss.excitation.tracks import isotropic_coherence
+    >>> print(isotropic_coherence([0.0, 0.1, 1.0], 3.0).round(4))
+    [1.     0.3071 0.    ]
+    """
+    n = np.asarray(n, dtype=float)
+    if not np.all(np.isfinite(n) & (n >= 0)):
+        raise ValueError("n must be finite and >= 0 cycle/m")
+    d = float(separation)
+    if not (math.isfinite(d) and d >= 0):
+        raise ValueError(f"separation must be finite and >= 0 m, got {separation!r}")
+    w = positive("waviness", waviness, "-")
+    nu = w / 2
+    z = 2 * np.pi * n * d
+    out = np.ones_like(z)
+    pos = z > 0
+    zp = z[pos]
+    with np.errstate(over="ignore", invalid="ignore"):
+        val = 2 ** (1 - nu) / special.gamma(nu) * zp**nu * special.kv(nu, zp)
+    out[pos] = np.nan_to_num(val, nan=0.0)
+    return out
+
+
+def track_coherence(coherence, n, separation) -> np.ndarray:
+    """The coherence between two tracks at spatial frequencies ``n``.
+
+    Parameters
+    ----------
+    coherence : {"isotropic", "identical", "independent"} or callable
+        A named model (:data:`COHERENCES`) or a function of ``n`` (cycle/m)
+        returning values in [-1, 1].
+    n : ndarray
+        Spatial frequencies (cycle/m).
+    separation : float
+        Distance between the tracks (m), for the isotropic model.
+
+    Returns
+    -------
+    ndarray
+        The coherence (dimensionless), shaped like ``n``.
+    """
+    if callable(coherence):
+        rho = np.asarray(coherence(n), dtype=float) * np.ones_like(n)
+        if not np.all(np.isfinite(rho) & (np.abs(rho) <= 1)):
+            raise ValueError("coherence(n) must return finite values in [-1, 1]")
+        return rho
+    if coherence == "isotropic":
+        return isotropic_coherence(n, separation)
+    if coherence == "identical":
+        return np.ones_like(n)
+    if coherence == "independent":
+        return np.zeros_like(n)
+    raise ValueError(f"coherence={coherence!r} is not known; expected one of "
+                     f"{', '.join(COHERENCES)} or a function of n (cycle/m)")
+
+
+def two_track_profiles(roughness_class, length, separation, seed=None, spacing=DEFAULT_SPACING, *,
+                       band=ISO8608_BAND, coherence="isotropic") -> tuple[Profile, Profile]:
+    """Left and right runway tracks: ISO 8608 profiles with a coherence between them.
+
+    Parameters
+    ----------
+    roughness_class : {"A", ..., "H"}
+        ISO 8608 class (class mean).
+    length : float
+        Profile length (m).
+    separation : float
+        Distance between the tracks (m), e.g. ``2 l_l`` (3 m for the paper).
+    seed : int or numpy.random.Generator, optional
+        Random phases. The left track is the profile
+        :func:`aircraft_ss.excitation.profiles.iso8608` gives for the same seed.
+    spacing : float, optional
+        Sample spacing (m).
+    band : (float, float), optional
+        Spatial-frequency band (cycle/m) that carries the spectrum.
+    coherence : {"isotropic", "identical", "independent"} or callable, optional
+        The coherence ``rho(n)`` between the tracks (default the isotropic
+        surface, :func:`isotropic_coherence`), or a function of ``n``.
+
+    Returns
+    -------
+    (Profile, Profile)
+        Left and right, both starting at zero height.
+
+    Notes
+    -----
+    Random-phase synthesis as in :func:`aircraft_ss.excitation.profiles.iso8608`, with a
+    second set of independent phases ``phi'_k``: at each ``n_k`` the right
+    track's harmonic is ``rho e^{j phi_k} + sqrt(1 - rho^2) e^{j phi'_k}``
+    times the left's amplitude, so both have the spectrum ``G_d`` and their
+    cross spectrum is ``rho G_d`` (in expectation over the phases).
+
+    Examples
+    --------
+    >>> from aircraft_ss.excitation.tracks import two_track_profiles
+    >>> left, right = two_track_profiles("C", 100.0, 3.0, seed=2, coherence="identical")
+    >>> bool((left.height == right.height).all())
+    True
+    """
+    level = iso8608_level(roughness_class)
+    length = positive("length", length, "m")
+    spacing = positive("spacing", spacing, "m")
+    lo, hi = (float(b) for b in band)
+    x = profile_grid(length, spacing)
+    dx = x[1] - x[0]
+    N = x.size
+    k = np.arange(N // 2 + 1)
+    n = k / (N * dx)
+    keep = (n >= lo) & (n <= hi) & (k > 0) & (2 * k < N)
+    if not keep.any():
+        raise ValueError(f"band {lo:g}-{hi:g} cycle/m holds no frequency of a {length:g} m profile")
+    rng = np.random.default_rng(seed)
+    phase = rng.uniform(0.0, 2 * np.pi, size=k.size)      # as iso8608 draws them
+    phase2 = rng.uniform(0.0, 2 * np.pi, size=k.size)
+    amp = np.zeros(k.size)
+    amp[keep] = np.sqrt(2 * level * (n[keep] / ISO8608_N0) ** -2 / (N * dx))
+    rho = np.zeros(k.size)
+    rho[keep] = track_coherence(coherence, n[keep], separation)
+    left_c = np.exp(1j * phase)
+    right_c = rho * left_c + np.sqrt(np.clip(1 - rho**2, 0, None)) * np.exp(1j * phase2)
+    cls = roughness_class.strip().upper()
+    out = []
+    for side, c in (("left", left_c), ("right", right_c)):
+        h = np.fft.irfft(0.5 * N * amp * c, n=N)
+        out.append(Profile(x, h - h[0], f"ISO 8608 class {cls}, {side} track"))
+    return out[0], out[1]

@@ -1,0 +1,178 @@
+"""Quantities with units, as they are written in a model description.
+
+A closed table of the units that lumped-parameter vibration models need;
+nothing is guessed. A quantity is written ``"<number> <unit>"``, for example
+``"1.59e3 N/mm"``, ``"4.066 N*s/mm"`` or ``"100e9 kg*mm^2"``, and is converted
+to SI on load. A unit is a product of table symbols, each optionally raised to
+an integer power (``^2``), joined by ``*`` and at most one ``/`` (everything
+after the ``/`` is in the denominator).
+"""
+
+from __future__ import annotations
+
+import math
+import re
+
+__all__ = ["DIMENSIONS", "UnitError", "parse_quantity"]
+
+
+class UnitError(ValueError):
+    """A quantity that cannot be read, or has the wrong dimension."""
+
+
+# Base dimensions as exponent tuples (mass, length, time, angle).
+_M = (1, 0, 0, 0)
+_L = (0, 1, 0, 0)
+_T = (0, 0, 1, 0)
+_A = (0, 0, 0, 1)
+_ONE = (0, 0, 0, 0)
+
+# symbol -> (factor to SI, dimension)
+_UNITS: dict[str, tuple[float, tuple[int, int, int, int]]] = {
+    "kg": (1.0, _M),
+    "g": (1e-3, _M),
+    "t": (1e3, _M),
+    "m": (1.0, _L),
+    "cm": (1e-2, _L),
+    "mm": (1e-3, _L),
+    "km": (1e3, _L),
+    "s": (1.0, _T),
+    "ms": (1e-3, _T),
+    "min": (60.0, _T),
+    "h": (3600.0, _T),
+    "N": (1.0, (1, 1, -2, 0)),
+    "kN": (1e3, (1, 1, -2, 0)),
+    "MN": (1e6, (1, 1, -2, 0)),
+    "rad": (1.0, _A),
+    "deg": (math.pi / 180.0, _A),
+    "Hz": (1.0, (0, 0, -1, 0)),
+    "Pa": (1.0, (1, -1, -2, 0)),
+    "kPa": (1e3, (1, -1, -2, 0)),
+    "MPa": (1e6, (1, -1, -2, 0)),
+    "bar": (1e5, (1, -1, -2, 0)),
+    "l": (1e-3, (0, 3, 0, 0)),
+    "1": (1.0, _ONE),
+}
+
+#: Named dimensions a description field may ask for (the fields of
+#: docs/model-format.md: masses, inertias, lengths, stiffnesses, dampings).
+DIMENSIONS: dict[str, tuple[int, int, int, int]] = {
+    "mass": _M,
+    "inertia": (1, 2, 0, 0),
+    "length": _L,
+    "stiffness": (1, 0, -2, 0),
+    "damping": (1, 0, -1, 0),
+    # beam elements (see aircraft_ss/beam.py)
+    "position": _L,
+    "bending stiffness": (1, 3, -2, 0),
+    "mass per length": (1, -1, 0, 0),
+    "node mass": _M,
+    "node inertia": (1, 2, 0, 0),
+    # gear laws (see aircraft_ss/gear.py)
+    "pressure": (1, -1, -2, 0),
+    "force": (1, 1, -2, 0),
+    "velocity": (0, 1, -1, 0),
+    "area": (0, 2, 0, 0),
+    "volume": (0, 3, 0, 0),
+    "quadratic damping": (1, -1, 0, 0),
+}
+
+_EXAMPLES = {
+    "mass": "kg",
+    "inertia": "kg*m^2",
+    "length": "m",
+    "stiffness": "N/m",
+    "damping": "N*s/m",
+    "position": "m",
+    "bending stiffness": "N*m^2",
+    "mass per length": "kg/m",
+    "node mass": "kg",
+    "node inertia": "kg*m^2",
+    "pressure": "MPa",
+    "force": "N",
+    "velocity": "m/s",
+    "area": "m^2",
+    "volume": "m^3",
+    "quadratic damping": "N*s^2/m^2",
+}
+
+_NUMBER = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(.*?)\s*$")
+_FACTOR = re.compile(r"^([A-Za-z]+|1)(?:\^([-+]?\d+))?$")
+
+
+def _parse_unit(unit: str) -> tuple[float, tuple[int, ...]]:
+    """Return (factor to SI, dimension exponents) of a unit string."""
+    text = unit.replace(" ", "")
+    if not text:
+        raise UnitError("no unit given")
+    parts = text.split("/")
+    if len(parts) > 2:
+        raise UnitError(f"unit {unit!r} has more than one '/'")
+    factor = 1.0
+    dim = [0, 0, 0, 0]
+    for sign, part in zip((1, -1), parts):
+        if not part:
+            raise UnitError(f"unit {unit!r} has an empty side of '/'")
+        for token in part.split("*"):
+            match = _FACTOR.match(token)
+            if match is None or match.group(1) not in _UNITS:
+                known = ", ".join(sorted(_UNITS))
+                raise UnitError(f"unknown unit {token!r} in {unit!r} (known units: {known})")
+            scale, base = _UNITS[match.group(1)]
+            power = sign * int(match.group(2) or 1)
+            factor *= scale**power
+            dim = [d + power * b for d, b in zip(dim, base)]
+    return factor, tuple(dim)
+
+
+def parse_quantity(text: str, dimension: str) -> float:
+    """Convert a quantity string with its unit to SI.
+
+    Parameters
+    ----------
+    text : str
+        Number and unit, e.g. ``"673 N/mm"`` or ``"100e9 kg*mm^2"``.
+    dimension : str
+        The dimension the value must have, a key of :data:`DIMENSIONS`
+        (``"mass"``, ``"inertia"``, ``"length"``, ``"stiffness"``,
+        ``"damping"``, ...).
+
+    Returns
+    -------
+    float
+        The value in SI units of that dimension (kg, kg*m^2, m, N/m, N*s/m, ...).
+
+    Raises
+    ------
+    UnitError
+        If the text is not a number followed by a known unit, or the unit has
+        another dimension.
+
+    Examples
+    --------
+    >>> parse_quantity("673 N/mm", "stiffness")
+    673000.0
+    >>> parse_quantity("100e9 kg*mm^2", "inertia")
+    100000.0
+    >>> parse_quantity("4.066 N*s/mm", "damping")
+    4066.0
+    """
+    if dimension not in DIMENSIONS:
+        raise UnitError(f"unknown dimension {dimension!r}")
+    if not isinstance(text, str):
+        raise UnitError(
+            f"expected a string with a unit such as '1 {_EXAMPLES[dimension]}', got {text!r}"
+        )
+    match = _NUMBER.match(text)
+    if match is None:
+        raise UnitError(f"{text!r} is not a number followed by a unit")
+    number, unit = match.groups()
+    factor, dim = _parse_unit(unit)
+    if dim != DIMENSIONS[dimension]:
+        raise UnitError(
+            f"unit {unit!r} is not a {dimension} (expected e.g. {_EXAMPLES[dimension]!r})"
+        )
+    value = float(number) * factor
+    if not math.isfinite(value):
+        raise UnitError(f"{text!r} is not finite")
+    return value

@@ -1,0 +1,459 @@
+"""Active-gear designs closed around the nonlinear ground plant, with actuator limits.
+
+A design of :mod:`aircraft_ss.active` (its controller reads plant outputs and
+commands the gear forces ``u_*``) is closed around
+:class:`~aircraft_ss.nonlinear.GroundPlant` through an actuator that
+saturates and lags::
+
+    u_cmd = controller(sensors),   u' = (clip(u_cmd, -F_max, F_max) - u) / tau.
+
+The sensors are the design's: kinematic ones (strokes, displacements,
+velocities) are the same linear maps of the state as in the linear plant;
+acceleration sensors are taken from the nonlinear accelerations. The seat
+``a_w`` (ISO 2631-1, ``Wk``) of each design on a runway is set beside the
+passive nonlinear aircraft and beside the linear closed loop's prediction.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .._checks import positive
+from ..comfort.iso2631 import evaluate
+from ..exceptions import ModelError
+from .groundrun import GroundRun, ground_runs
+from .integrators import METHODS
+from .plant import RK4_LIMIT, GroundPlant
+from .scenarios import runway_inputs
+
+__all__ = ["ActuatorLimits", "ClosedLoopRun", "NonlinearComparison", "closed_loop_run", "compare_nonlinear"]
+
+
+@dataclass(frozen=True)
+class ActuatorLimits:
+    """Force saturation and first-order lag of every gear actuator.
+
+    Parameters
+    ----------
+    force : float
+        Largest force magnitude (N); default 30 kN.
+    lag : float
+        Time constant of the first-order lag (s); default 10 ms.
+    """
+
+    force: float = 30e3
+    lag: float = 0.01
+
+    def __post_init__(self):
+        positive("ActuatorLimits.force", self.force, "N")
+        positive("ActuatorLimits.lag", self.lag, "s")
+
+
+def _sensor_maps(design, plant: GroundPlant):
+    """Rows giving each sensor from the state (kinematic) or from the accelerations."""
+    ap = design.plant
+    sysp = ap.system
+    model = plant.model
+    n = model.n
+    A, B = sysp.A, sysp.B
+    A21, A22, B2 = A[n:, :n], A[n:, n:], B[n:]
+    names = list(design.controller.input_labels)
+    Ck, Dk, Pa, kind = [], [], [], []
+    states = list(sysp.state_labels)
+    for name in names:
+        if name not in sysp.output_labels and name.startswith("state_") and name[6:] in states:
+            Ck.append(np.eye(2 * n)[states.index(name[6:])]); Dk.append(np.zeros(B.shape[1]))
+            Pa.append(np.zeros(n)); kind.append("state")
+            continue
+        j = sysp.output_labels.index(name)
+        c, d = sysp.C[j], sysp.D[j]
+        p = np.linalg.solve(A21.T, c[:n])
+        scale = max(np.abs(c).max(), 1e-300)
+        if (np.abs(p @ A22 - c[n:]).max() <= 1e-9 * scale
+                and np.abs(p @ B2 - d).max() <= 1e-9 * max(np.abs(d).max(), scale * 1e-6)
+                and np.abs(p).max() > 0):
+            Ck.append(np.zeros(2 * n)); Dk.append(np.zeros(B.shape[1])); Pa.append(p); kind.append("acc")
+        else:
+            Ck.append(c); Dk.append(d); Pa.append(np.zeros(n)); kind.append("kin")
+    return np.array(Ck), np.array(Dk), np.array(Pa), kind
+
+
+@dataclass(frozen=True, eq=False)
+class ClosedLoopRun:
+    """A nonlinear run with an active-gear design.
+
+    Attributes
+    ----------
+    design : str
+        Design name.
+    run : GroundRun
+        The run's gear figures (the strut forces are the oleo's; the
+        actuator forces are separate).
+    force : ndarray, shape (n_act, N)
+        Actuator forces (N), after saturation and lag.
+    command : ndarray, shape (n_act, N)
+        Commanded forces (N), before saturation.
+    limits : ActuatorLimits
+    """
+
+    design: str
+    run: GroundRun
+    force: np.ndarray
+    command: np.ndarray
+    limits: ActuatorLimits
+
+    @property
+    def saturated(self) -> float:
+        """Share of the time any actuator command exceeds the force limit (-)."""
+        return float((np.abs(self.command) > self.limits.force).any(axis=0).mean())
+
+    def __str__(self) -> str:
+        return (f"design {self.design!r}: peak actuator force {np.abs(self.force).max() / 1e3:.3g} kN"
+                + (f", SATURATES {100 * self.saturated:.1f} % of the time" if self.saturated else "")
+                + "\n" + self.run.text())
+
+    def plot(self, ax=None):
+        """Plot the commanded (dotted) and delivered actuator forces in kN against time in s.
+
+        Parameters
+        ----------
+        ax : matplotlib.axes.Axes, optional
+            Axes to draw in; default a new figure.
+
+        Returns
+        -------
+        control.ControlPlot
+            Per actuator, the delivered (solid) and commanded (dotted) force
+            in one colour, and the force limits (kN) as black lines, with a legend.
+        """
+        from ..plotting import STYLES, control_plot, new_axes
+
+        ax = new_axes(ax)
+        lines = []
+        for i in range(self.force.shape[0]):
+            color = STYLES[i % len(STYLES)][0]
+            lines.extend(ax.plot(self.run.time, self.force[i] / 1e3, color=color, ls="-", lw=1.0,
+                                 label=f"actuator {i}"))
+            lines.extend(ax.plot(self.run.time, self.command[i] / 1e3, color=color, ls=":", lw=1.0))
+        lines.append(ax.axhline(self.limits.force / 1e3, color="k", lw=0.8))
+        lines.append(ax.axhline(-self.limits.force / 1e3, color="k", lw=0.8))
+        ax.set_xlabel("time (s)")
+        ax.set_ylabel("actuator force (kN)")
+        ax.set_title(f"design {self.design!r}", fontsize="medium")
+        ax.grid(alpha=0.3)
+        legend = ax.legend(loc="best", fontsize="small")
+        return control_plot([lines], [[ax]], ax.figure, legend)
+
+
+def closed_loop_run(plant: GroundPlant, design, profile, speed, duration, dt=1e-3,
+                    limits: ActuatorLimits = ActuatorLimits(), method="etdrk4") -> ClosedLoopRun:
+    """A taxi run of the nonlinear plant under an active-gear design.
+
+    Parameters
+    ----------
+    plant : GroundPlant
+    design : aircraft_ss.active.ActiveDesign
+        Designed on ``plant.model`` (same actuators).
+    profile : Profile
+        The runway (one track).
+    speed : float
+        Ground speed (m/s).
+    duration : float
+        Run length (s).
+    dt : float, optional
+        Step (s); default 1 ms. With ``method="rk4"`` it is checked against
+        the fastest closed-loop pole and the lag (an LQG design's Kalman
+        filter, near -1.5e5 1/s, then needs about 2e-5 s).
+    limits : ActuatorLimits, optional
+    method : {"etdrk4", "rk4", "waveform"}, optional
+        ``"etdrk4"`` (default): the closed loop linearised at the static
+        equilibrium (plant, sensors, controller and actuator lag) is
+        integrated exactly, and what the gear laws and the saturation add
+        to it to fourth order (:func:`aircraft_ss.nonlinear.integrate`); the
+        step is then limited only by the gear laws' own stiffness.
+        ``"waveform"``: the same split, the remainder iterated over windows
+        (faster on numpy; windows where the actuators saturate are halved
+        and stepped by ETDRK4). ``"rk4"``: the classical RK4 on the whole
+        loop.
+
+    Returns
+    -------
+    ClosedLoopRun
+
+    Raises
+    ------
+    ModelError
+        If the design's actuators are not the model's.
+    ValueError
+        For a step too coarse for the closed loop.
+    """
+    model = plant.model
+    if tuple(design.plant.controls) != tuple(model.actuators):
+        raise ModelError(f"design {design.name!r} drives {design.plant.controls}, the model has "
+                         f"{model.actuators}")
+    V = positive("speed", speed, "m/s")
+    T = positive("duration", duration, "s")
+    if method in ("etdrk4", "waveform"):
+        return _closed_loop_etd(plant, design, profile, V, T, dt, limits, method)
+    if method != "rk4":
+        raise ValueError(f"method must be one of {', '.join(map(repr, METHODS))}, got {method!r}")
+    dt = plant.check_step(dt)
+    lam = max(np.abs(np.linalg.eigvals(design.closed_loop.A)).max(initial=0.0), 1.0 / limits.lag)
+    if dt * lam > RK4_LIMIT:
+        raise ValueError(f"dt = {dt:g} s is too coarse for the closed loop of {design.name!r} "
+                         f"(|lambda| = {lam:.4g} 1/s); use dt <= {RK4_LIMIT / lam:.3g} s")
+    n, na = model.n, len(model.actuators)
+    N = max(int(math.ceil(T / dt - 1e-9)), 1)
+    th = np.arange(2 * N + 1) * dt / 2
+    R, RDtrue = runway_inputs(plant, profile, V * th, V)
+    RD = (R[2::2] - R[:-2:2]) / dt
+    Ck, Dk, Pa, _ = _sensor_maps(design, plant)
+    ctrl = design.controller
+    Ac, Bc, Cc, Dc = (np.asarray(m, dtype=float) for m in (ctrl.A, ctrl.B, ctrl.C, ctrl.D))
+    F = plant.F
+    Fmax, tau = limits.force, limits.lag
+
+    def deriv(X, W, xc, u, i, k):
+        r, rd = R[i], RD[k]
+        Vt = W + F @ r
+        xdd, _ = plant.accelerations(np.r_[X, Vt], r, rd, u)
+        y = Ck @ np.r_[X, W] + Dk @ np.r_[r, u] + Pa @ xdd
+        cmd = Cc @ xc + Dc @ y if Cc.size else Dc @ y
+        dxc = Ac @ xc + Bc @ y if Ac.size else xc
+        du = (np.clip(cmd, -Fmax, Fmax) - u) / tau
+        return Vt, xdd - F @ rd, dxc, du, cmd
+
+    X, W = np.zeros(n), np.zeros(n)
+    xc, u = np.zeros(Ac.shape[0]), np.zeros(na)
+    Y = np.zeros((N + 1, 2 * n))
+    Uout = np.zeros((N + 1, na))
+    Cmd = np.zeros((N + 1, na))
+    h2, h6 = dt / 2, dt / 6
+    for k in range(N):
+        i = 2 * k
+        v1, a1, c1, u1, cmd = deriv(X, W, xc, u, i, k)
+        Cmd[k] = cmd
+        v2, a2, c2, u2, _ = deriv(X + h2 * v1, W + h2 * a1, xc + h2 * c1, u + h2 * u1, i + 1, k)
+        v3, a3, c3, u3, _ = deriv(X + h2 * v2, W + h2 * a2, xc + h2 * c2, u + h2 * u2, i + 1, k)
+        v4, a4, c4, u4, _ = deriv(X + dt * v3, W + dt * a3, xc + dt * c3, u + dt * u3, i + 2, k)
+        X = X + h6 * (v1 + 2 * (v2 + v3) + v4)
+        W = W + h6 * (a1 + 2 * (a2 + a3) + a4)
+        xc = xc + h6 * (c1 + 2 * (c2 + c3) + c4)
+        u = u + h6 * (u1 + 2 * (u2 + u3) + u4)
+        Y[k + 1] = np.r_[X, W + F @ R[i + 2]]
+        Uout[k + 1] = u
+    Cmd[N] = Cmd[N - 1]
+    run = ground_runs(plant, f"taxi at {V:g} m/s, design {design.name}", th[::2], Y[:, None],
+                R[::2, None], RDtrue[::2, None], None, U=Uout[:, None])[0]
+    return ClosedLoopRun(design.name, run, Uout.T, Cmd.T, limits)
+
+
+def _closed_loop_etd(plant: GroundPlant, design, profile, V, T, dt, limits, method):
+    """:func:`closed_loop_run` by ETDRK4 (or the waveform method) about the linearised closed loop."""
+    from ..algorithms.expint import ETDRK4, Waveform, jacobians
+    from .integrators import etd_matrices, remainder_function
+
+    model = plant.model
+    dt = plant.check_step(dt, "etdrk4")
+    n, na, g = model.n, len(model.actuators), len(plant.laws)
+    N = max(int(math.ceil(T / dt - 1e-9)), 1)
+    th = np.arange(2 * N + 1) * dt / 2
+    R, RDtrue = runway_inputs(plant, profile, V * th, V)
+    R = R[:, None]
+    RD = (R[2::2] - R[:-2:2]) / dt
+    Ck, Dk, Pa, _ = _sensor_maps(design, plant)
+    ctrl = design.controller
+    Ac, Bc, Cc, Dc = (np.asarray(m, dtype=float) for m in (ctrl.A, ctrl.B, ctrl.C, ctrl.D))
+    nc = Ac.shape[0]
+    J, Jr, Jd, BN = (a[0] if a.ndim == 3 else a for a in etd_matrices(plant))
+    FT = plant.F.T
+    Fmax, tau = limits.force, limits.lag
+    m = 2 * n
+
+    def loop(Z, r, rd, dF, sat):
+        """Closed-loop rate, affine in every argument, and the command (N)."""
+        Y, xc, u = Z[..., :m], Z[..., m:m + nc], Z[..., m + nc:]
+        nv = np.concatenate([dF, np.zeros(Z.shape[:-1] + (1,)), u], axis=-1)
+        Yd = Y @ J.T + r @ Jr.T + rd @ Jd.T + nv @ BN.T
+        xdd = Yd[..., n:] + rd @ FT
+        y = Y @ Ck.T + np.concatenate([r, u], axis=-1) @ Dk.T + xdd @ Pa.T
+        cmd = xc @ Cc.T + y @ Dc.T
+        dxc = xc @ Ac.T + y @ Bc.T
+        return np.concatenate([Yd, dxc, (cmd + sat - u) / tau], axis=-1), cmd
+
+    mz, ng = m + nc + na, R.shape[-1]
+    zero_f, zero_s = np.zeros((1, 2 * g)), np.zeros((1, na))
+    Jcl, Jrcl, Jdcl = (a[0] for a in jacobians(lambda Z, r, rd: loop(Z, r, rd, zero_f, zero_s)[0], mz, ng))
+    z0, r0 = np.zeros((1, mz)), np.zeros((1, ng))
+    BNcl = np.empty((mz, 2 * g + na))
+    for j in range(2 * g + na):  # affine in the remainder: one difference per column is exact
+        e = np.zeros((1, 2 * g + na))
+        e[0, j] = 1.0
+        BNcl[:, j] = loop(z0, r0, r0, e[:, :2 * g], e[:, 2 * g:])[0][0]
+    plant_rem = remainder_function(plant, R, RD)
+
+    def remainder(Z, i, k):
+        dF = plant_rem(Z[..., :m], i, k)[..., :2 * g]
+        _, cmd = loop(Z, R[i], RD[k], dF, np.zeros(Z.shape[:-1] + (na,)))
+        return np.concatenate([dF, np.clip(cmd, -Fmax, Fmax) - cmd], axis=-1)
+
+    stepper = (Waveform if method == "waveform" else ETDRK4)(Jcl, Jrcl, Jdcl, dt, BNcl)
+    Z = stepper.run(remainder, np.zeros((1, mz)), R, RD, N)[:, 0]
+    # commands at the steps, all at once (the last step's runway rate held)
+    RDs = np.concatenate([RD[:, 0], RD[-1:, 0]])
+    Rs = R[::2, 0]
+    rem_t = remainder_function(plant, Rs[None], RDs[None])
+    dF = rem_t(Z[:, :m], 0, 0)[:, :2 * g]
+    _, Cmd = loop(Z, Rs, RDs, dF, np.zeros((N + 1, na)))
+    Y = Z[:, :m].copy()
+    Y[:, n:] += Rs @ FT
+    Uout = Z[:, m + nc:]
+    run = ground_runs(plant, f"taxi at {V:g} m/s, design {design.name}", th[::2], Y[:, None],
+                      R[::2], RDtrue[::2, None], None, U=Uout[:, None])[0]
+    return ClosedLoopRun(design.name, run, Uout.T.copy(), Cmd.T.copy(), limits)
+
+
+@dataclass(frozen=True, eq=False)
+class NonlinearComparison:
+    """Seat ``a_w`` of active-gear designs on the nonlinear plant against the linear prediction.
+
+    Attributes
+    ----------
+    designs : tuple of str
+    passive_nonlinear, passive_linear : float
+        Seat a_w (m/s^2) of the passive aircraft, nonlinear and linear.
+    nonlinear, linear : ndarray
+        Seat a_w (m/s^2) of each design, nonlinear plant with actuator
+        limits, and the linear closed loop without them.
+    saturated : ndarray
+        Share of the time each design's command exceeds the force limit (-).
+    peak_force : ndarray
+        Largest delivered actuator force of each design (N).
+    runs : tuple of ClosedLoopRun
+    """
+
+    designs: tuple
+    passive_nonlinear: float
+    passive_linear: float
+    nonlinear: np.ndarray
+    linear: np.ndarray
+    saturated: np.ndarray
+    peak_force: np.ndarray
+    runs: tuple
+
+    def table(self) -> list[dict]:
+        """One row per design, passive first (the package's ``table()``: rows as dicts).
+
+        Returns
+        -------
+        list of dict
+            ``design``, ``a_w_nonlinear`` and ``a_w_linear`` (seat a_w,
+            m/s^2), ``peak_force`` (N) and ``saturated`` (share of the time, -).
+        """
+        rows = [{"design": "passive", "a_w_nonlinear": float(self.passive_nonlinear),
+                 "a_w_linear": float(self.passive_linear), "peak_force": 0.0, "saturated": 0.0}]
+        rows += [{"design": d, "a_w_nonlinear": float(self.nonlinear[i]),
+                  "a_w_linear": float(self.linear[i]), "peak_force": float(self.peak_force[i]),
+                  "saturated": float(self.saturated[i])} for i, d in enumerate(self.designs)]
+        return rows
+
+    def text(self) -> str:
+        """Readable table (m/s^2, %, kN).
+
+        Returns
+        -------
+        str
+        """
+        rows = [f"{'design':<10}{'a_w nl':>9}{'red. nl %':>11}{'a_w lin':>9}{'red. lin %':>12}"
+                f"{'peak kN':>9}{'saturated %':>13}",
+                f"{'passive':<10}{self.passive_nonlinear:>9.4f}{'':>11}{self.passive_linear:>9.4f}"]
+        for i, d in enumerate(self.designs):
+            rn = 100 * (1 - self.nonlinear[i] / self.passive_nonlinear)
+            rl = 100 * (1 - self.linear[i] / self.passive_linear)
+            rows.append(f"{d:<10}{self.nonlinear[i]:>9.4f}{rn:>11.1f}{self.linear[i]:>9.4f}{rl:>12.1f}"
+                        f"{self.peak_force[i] / 1e3:>9.2f}{100 * self.saturated[i]:>13.1f}"
+                        + ("  SATURATES" if self.saturated[i] > 0 else ""))
+        return "\n".join(rows)
+
+    def __str__(self):
+        return self.text()
+
+    def plot(self, ax=None):
+        """Bar chart of the seat a_w (m/s^2), nonlinear and linear, per design.
+
+        Parameters
+        ----------
+        ax : matplotlib.axes.Axes, optional
+            Axes to draw in; default a new figure.
+
+        Returns
+        -------
+        control.ControlPlot
+            Two bars per design (passive first): the nonlinear plant with
+            actuator limits and the linear prediction, with a legend.
+        """
+        from ..plotting import STYLES, control_plot, new_axes
+
+        ax = new_axes(ax)
+        names = ["passive", *self.designs]
+        x = np.arange(len(names))
+        nl = ax.bar(x - 0.2, [self.passive_nonlinear, *self.nonlinear], 0.4, color=STYLES[0][0],
+                    label="nonlinear, limited")
+        li = ax.bar(x + 0.2, [self.passive_linear, *self.linear], 0.4, color=STYLES[1][0],
+                    label="linear prediction")
+        ax.set_xticks(x, names)
+        ax.set_ylabel("seat a_w (m/s²)")
+        ax.grid(alpha=0.3, axis="y")
+        legend = ax.legend(loc="best", fontsize="small")
+        return control_plot([list(nl) + list(li)], [[ax]], ax.figure, legend)
+
+
+def compare_nonlinear(plant: GroundPlant, designs, profile, speed, duration, dt=1e-3,
+                    limits: ActuatorLimits = ActuatorLimits(), method="etdrk4") -> NonlinearComparison:
+    """Every design on the nonlinear plant with actuator limits, beside the linear prediction.
+
+    Parameters
+    ----------
+    plant : GroundPlant
+    designs : sequence of aircraft_ss.active.ActiveDesign
+    profile : Profile
+        The runway (e.g. ``runway.iso8608("C", ...)``).
+    speed, duration, dt : float
+        m/s, s, s (``dt`` default 1 ms).
+    limits : ActuatorLimits, optional
+    method : {"etdrk4", "rk4", "waveform"}, optional
+        Integration method of every run (:func:`closed_loop_run`).
+
+    Returns
+    -------
+    NonlinearComparison
+    """
+    from ..active import passive_design
+    from ..algorithms.fastresponse import modal_forced_response
+    from .scenarios import taxi_run
+
+    model = plant.model
+    seat = f"{model.topology.occupant().seat}_ddot"
+    passive = taxi_run(plant, profile, speed, duration=duration, dt=dt, method=method)
+    t = passive.time
+    R, _ = runway_inputs(plant, profile, speed * t, speed)
+    settle = min(2.0, max(t[-1] - 1.0, 0.0) / 2)
+
+    def a_w(t, a):
+        return evaluate(t, a, settle=settle).a_w
+
+    def linear(design):
+        resp = modal_forced_response(design.closed_loop, t, R.T)
+        return a_w(t, resp.outputs[list(resp.output_labels).index(seat)])
+
+    runs = [closed_loop_run(plant, d, profile, speed, duration, dt, limits, method) for d in designs]
+    return NonlinearComparison(
+        tuple(d.name for d in designs), a_w(t, passive.seat_acceleration),
+        linear(passive_design(model)),
+        np.array([a_w(t, r.run.seat_acceleration) for r in runs]),
+        np.array([linear(d) for d in designs]),
+        np.array([r.saturated for r in runs]),
+        np.array([np.abs(r.force).max() for r in runs]), tuple(runs))

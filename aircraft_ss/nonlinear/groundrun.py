@@ -1,0 +1,235 @@
+"""The result of a nonlinear ground run: loads, strokes, the pilot station and the margins."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from ..model.gearlaws import G
+
+if TYPE_CHECKING:
+    from .plant import GroundPlant
+
+__all__ = ['GroundRun', 'PILOT_LIMIT', 'ground_runs']
+
+
+# ---------------------------------------------------------------------------
+# runs: a batched fixed-step integrator and the landing, taxi and take-off runs
+
+#: Pilot-station vertical acceleration limit of rough-runway studies (m/s^2):
+#: +-0.4 g, the cockpit-acceleration criterion proposed in "Recent Studies of
+#: Runway Roughness" (NASA SP, Conference on Aircraft Operating Problems, 1965)
+#: for runway sections where precise control is needed, as today's
+#: runway-roughness tools use it.
+PILOT_LIMIT = 0.4 * G
+
+
+@dataclass(frozen=True, eq=False)
+class GroundRun:
+    """One nonlinear ground run and its figures.
+
+    Attributes
+    ----------
+    kind : str
+        ``"landing"``, ``"taxi"`` or ``"take-off"`` and its conditions.
+    time : ndarray
+        Times (s).
+    gears : tuple of str
+        Gear names.
+    strut_force, tyre_force : ndarray, shape (n_gears, N)
+        Strut and tyre loads (N, compression positive).
+    stroke : ndarray, shape (n_gears, N)
+        Strut strokes (m, 0 fully extended).
+    stroke_limit : ndarray, shape (n_gears,)
+        Usable stroke of each strut (m).
+    pilot_acceleration : ndarray, shape (N,)
+        Vertical acceleration of the cockpit floor under the pilot's seat
+        about 1 g (m/s^2).
+    seat_acceleration : ndarray, shape (N,)
+        Vertical acceleration of the seat body (m/s^2), for ISO 2631.
+    weight : float
+        Aircraft weight (N).
+    states : ndarray, shape (N, 2n)
+        Displacements and true rates (not shown).
+    """
+
+    kind: str
+    time: np.ndarray
+    gears: tuple
+    strut_force: np.ndarray
+    tyre_force: np.ndarray
+    stroke: np.ndarray
+    stroke_limit: np.ndarray
+    pilot_acceleration: np.ndarray
+    seat_acceleration: np.ndarray
+    weight: float
+    states: np.ndarray = field(repr=False, default=None)
+
+    @property
+    def peak_strut_load(self) -> np.ndarray:
+        """Largest strut load of each gear (N)."""
+        return self.strut_force.max(axis=1)
+
+    @property
+    def peak_tyre_load(self) -> np.ndarray:
+        """Largest tyre load of each gear (N)."""
+        return self.tyre_force.max(axis=1)
+
+    @property
+    def load_factor(self) -> float:
+        """Largest total ground load over the weight (-)."""
+        return float(self.tyre_force.sum(axis=0).max() / self.weight)
+
+    @property
+    def top_margin(self) -> np.ndarray:
+        """Smallest stroke of each strut: its margin to the top-out stop (m, < 0 on the stop)."""
+        return self.stroke.min(axis=1)
+
+    @property
+    def bottom_margin(self) -> np.ndarray:
+        """Margin of each strut to the bottoming stop (m, < 0 on the stop)."""
+        return self.stroke_limit - self.stroke.max(axis=1)
+
+    @property
+    def airborne_time(self) -> np.ndarray:
+        """Time each tyre carries no load (s)."""
+        dt = float(self.time[1] - self.time[0])
+        return (self.tyre_force <= 0).sum(axis=1) * dt
+
+    @property
+    def pilot_peak(self) -> float:
+        """Largest absolute pilot-station acceleration (m/s^2)."""
+        return float(np.abs(self.pilot_acceleration).max())
+
+    @property
+    def pilot_exceeds(self) -> bool:
+        """Whether the pilot station leaves the +-0.4 g band of rough-runway criteria."""
+        return self.pilot_peak > PILOT_LIMIT
+
+    @property
+    def comfort(self):
+        """ISO 2631-1 figures of the seat acceleration, or None under 1 s.
+
+        Returns
+        -------
+        ComfortResult or None
+            :class:`~aircraft_ss.comfort.ComfortResult` of the seat acceleration (m/s^2).
+        """
+        from ..comfort.iso2631 import evaluate
+
+        if self.time[-1] - self.time[0] < 1.0:
+            return None
+        return evaluate(self.time, self.seat_acceleration)
+
+    def table(self) -> list[dict]:
+        """One row per gear (the package's ``table()``: rows as dicts).
+
+        Returns
+        -------
+        list of dict
+            ``gear``, ``peak_strut_load`` and ``peak_tyre_load`` (N),
+            ``peak_stroke``, ``top_margin`` and ``bottom_margin`` (m),
+            ``airborne_time`` (s). The run's own figures (load factor,
+            pilot-station peak, comfort) are attributes; :meth:`text` has them all.
+        """
+        return [{"gear": g, "peak_strut_load": float(self.peak_strut_load[i]),
+                 "peak_tyre_load": float(self.peak_tyre_load[i]),
+                 "peak_stroke": float(self.stroke[i].max()), "top_margin": float(self.top_margin[i]),
+                 "bottom_margin": float(self.bottom_margin[i]),
+                 "airborne_time": float(self.airborne_time[i])} for i, g in enumerate(self.gears)]
+
+    def text(self) -> str:
+        """A readable table of the run's figures (kN, m, s, m/s^2).
+
+        Returns
+        -------
+        str
+        """
+        rows = [f"{self.kind}: {self.time[-1]:.3g} s, load factor {self.load_factor:.3f}",
+                f"{'gear':<8}{'strut kN':>10}{'tyre kN':>10}{'stroke m':>10}{'top m':>9}"
+                f"{'bottom m':>10}{'airborne s':>12}"]
+        for i, g in enumerate(self.gears):
+            rows.append(f"{g:<8}{self.peak_strut_load[i] / 1e3:>10.2f}{self.peak_tyre_load[i] / 1e3:>10.2f}"
+                        f"{self.stroke[i].max():>10.4f}{self.top_margin[i]:>9.4f}"
+                        f"{self.bottom_margin[i]:>10.4f}{self.airborne_time[i]:>12.3f}")
+        rows.append(f"pilot station peak {self.pilot_peak:.3f} m/s^2 ({self.pilot_peak / G:.3f} g): "
+                    + ("OUTSIDE" if self.pilot_exceeds else "within") + " +-0.4 g")
+        c = self.comfort
+        if c is not None:
+            rows.append(f"seat ISO 2631-1: a_w {c.a_w:.3g} m/s^2 ({c.comfort}), MTVV {c.mtvv:.3g} m/s^2, "
+                        f"VDV {c.vdv:.3g} m/s^1.75")
+        return "\n".join(rows)
+
+    def __str__(self) -> str:
+        return self.text()
+
+    def plot(self, ax=None):
+        """Plot the strut (solid) and tyre (dashed) loads in kN against time in s.
+
+        Parameters
+        ----------
+        ax : matplotlib.axes.Axes, optional
+            Axes to draw in; a new figure is made if omitted.
+
+        Returns
+        -------
+        control.ControlPlot
+            Two lines per gear (strut and tyre, one colour per gear) against
+            time (s), with a legend.
+        """
+        from ..plotting import STYLES, control_plot, new_axes
+
+        ax = new_axes(ax)
+        lines = []
+        for i, g in enumerate(self.gears):
+            color = STYLES[i % len(STYLES)][0]
+            lines.extend(ax.plot(self.time, self.strut_force[i] / 1e3, color=color, ls="-", lw=1.0,
+                                 label=f"{g} strut"))
+            lines.extend(ax.plot(self.time, self.tyre_force[i] / 1e3, color=color, ls="--", lw=1.0,
+                                 label=f"{g} tyre"))
+        ax.set_xlabel("time (s)")
+        ax.set_ylabel("load (kN)")
+        ax.set_title(self.kind, fontsize="medium")
+        ax.grid(alpha=0.3)
+        legend = ax.legend(loc="best", fontsize="small")
+        return control_plot([lines], [[ax]], ax.figure, legend)
+
+
+def ground_runs(plant: GroundPlant, kind, t, Y, R, RD, lift, U=None) -> list[GroundRun]:
+    """The :class:`GroundRun` of each run of a batch, from its states at the full steps.
+
+    Parameters
+    ----------
+    plant : GroundPlant
+    kind : str or sequence of str
+        Description of the runs (one for all, or one per run).
+    t : ndarray, shape (N,)
+        Times (s).
+    Y : ndarray, shape (N, B, 2n)
+        States of the ``B`` runs: displacements (m, rad) and true rates
+        (m/s, rad/s), as :func:`rk4` returns them.
+    R, RD : ndarray, shape (N, B, n_ground)
+        Runway heights (m) and their rates (m/s) at those times.
+    lift : ndarray, shape (N, B), or None
+        Lift over weight (-); None for none.
+    U : ndarray, shape (N, B, n_act), optional
+        Actuator forces (N); default none.
+
+    Returns
+    -------
+    list of GroundRun
+        One per run of the batch.
+    """
+    xdd, (s, _, _, _, Fs, Ft) = plant.accelerations(Y, R, RD, U, lift=lift)
+    occ = plant.model.topology.occupant()
+    pv = plant.model.point_vector(occ.point)
+    seat = plant.model.index(occ.seat)
+    limit = np.broadcast_to(plant._p["stroke"], (Y.shape[1], len(plant.laws)))
+    out = []
+    for b in range(Y.shape[1]):
+        out.append(GroundRun(kind if isinstance(kind, str) else kind[b], t, tuple(g.name for g in plant.gears),
+                             Fs[:, b].T.copy(), Ft[:, b].T.copy(), s[:, b].T.copy(), limit[b].copy(),
+                             xdd[:, b] @ pv, xdd[:, b, seat].copy(), plant.weight, Y[:, b].copy()))
+    return out

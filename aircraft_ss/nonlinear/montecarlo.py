@@ -1,0 +1,170 @@
+"""Monte Carlo runs of the nonlinear gear over many runway profiles, serially or in parallel."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from .._checks import positive
+from .groundrun import PILOT_LIMIT
+from .scenarios import taxi_runs
+
+if TYPE_CHECKING:
+    from .plant import GroundPlant
+
+__all__ = ['monte_carlo', 'MonteCarloResult']
+
+
+@dataclass(frozen=True, eq=False)
+class MonteCarloResult:
+    """Figures of a set of nonlinear taxi runs.
+
+    Attributes
+    ----------
+    gears : tuple of str
+    peak_strut_load : ndarray, shape (runs, n_gears)
+        N.
+    load_factor : ndarray, shape (runs,)
+        Peak ground load over weight (-).
+    airborne_time : ndarray, shape (runs, n_gears)
+        s.
+    pilot_peak : ndarray, shape (runs,)
+        Peak pilot-station acceleration (m/s^2).
+    a_w : ndarray, shape (runs,)
+        ISO 2631-1 weighted r.m.s. seat acceleration (m/s^2).
+    """
+
+    gears: tuple
+    peak_strut_load: np.ndarray
+    load_factor: np.ndarray
+    airborne_time: np.ndarray
+    pilot_peak: np.ndarray
+    a_w: np.ndarray
+
+    def table(self) -> list[dict]:
+        """One row per run (the package's ``table()``: rows as dicts).
+
+        Returns
+        -------
+        list of dict
+            ``run`` (index), ``load_factor`` (-), ``pilot_peak`` (m/s^2),
+            ``a_w`` (m/s^2) and, per gear ``g``, ``peak_strut_load_<g>`` (N)
+            and ``airborne_time_<g>`` (s).
+        """
+        out = []
+        for k in range(len(self.load_factor)):
+            row = {"run": k, "load_factor": float(self.load_factor[k]),
+                   "pilot_peak": float(self.pilot_peak[k]), "a_w": float(self.a_w[k])}
+            for i, g in enumerate(self.gears):
+                row[f"peak_strut_load_{g}"] = float(self.peak_strut_load[k, i])
+                row[f"airborne_time_{g}"] = float(self.airborne_time[k, i])
+            out.append(row)
+        return out
+
+    def text(self) -> str:
+        """Mean and largest figures over the runs (kN, -, s, m/s^2).
+
+        Returns
+        -------
+        str
+        """
+        rows = [f"{len(self.load_factor)} runs: load factor mean {self.load_factor.mean():.3f}, "
+                f"max {self.load_factor.max():.3f}; pilot station over 0.4 g in "
+                f"{int((self.pilot_peak > PILOT_LIMIT).sum())} runs; seat a_w mean {self.a_w.mean():.3g} m/s^2"]
+        for i, g in enumerate(self.gears):
+            rows.append(f"  {g:<8} peak strut load max {self.peak_strut_load[:, i].max() / 1e3:8.2f} kN, "
+                        f"airborne max {self.airborne_time[:, i].max():.3f} s")
+        return "\n".join(rows)
+
+    def __str__(self):
+        return self.text()
+
+    def plot(self, ax=None):
+        """Histogram of the load factor (-) over the runs.
+
+        Parameters
+        ----------
+        ax : matplotlib.axes.Axes, optional
+            Axes to draw in; default a new figure.
+
+        Returns
+        -------
+        control.ControlPlot
+            The histogram's bars (number of runs per load-factor bin).
+        """
+        from ..plotting import STYLES, control_plot, new_axes
+
+        ax = new_axes(ax)
+        _, _, bars = ax.hist(self.load_factor, bins="auto", color=STYLES[0][0])
+        ax.set_xlabel("load factor (-)")
+        ax.set_ylabel("runs (-)")
+        ax.grid(alpha=0.3)
+        return control_plot([list(bars)], [[ax]], ax.figure)
+
+
+def _summaries(plant, profiles, speed, duration, dt, tracks, engine="auto", method="etdrk4"):
+    runs = taxi_runs(plant, profiles, speed, duration, dt, tracks, engine, method)
+    return (np.array([r.peak_strut_load for r in runs]), np.array([r.load_factor for r in runs]),
+            np.array([r.airborne_time for r in runs]), np.array([r.pilot_peak for r in runs]),
+            np.array([r.comfort.a_w if r.comfort is not None else math.nan for r in runs]))
+
+
+def monte_carlo(plant: GroundPlant, profiles, speed, duration=None, dt=1e-3, tracks=1, batch=16,
+                executor=None, engine="auto", method="etdrk4") -> MonteCarloResult:
+    """Nonlinear taxi runs over many runways, in batches, optionally in parallel.
+
+    Parameters
+    ----------
+    plant : GroundPlant
+    profiles : sequence of Profile (or pairs for ``tracks=2``)
+        One runway realisation per run (e.g. ``runway.iso8608`` with seeds).
+    speed : float
+        Ground speed (m/s).
+    duration : float, optional
+        Run length (s); default as :func:`taxi_runs`.
+    dt : float, optional
+        Step (s); default 1 ms.
+    tracks : {1, 2}, optional
+    batch : int, optional
+        Runs integrated together (vectorised) per task; default 16.
+    executor : concurrent.futures.Executor, optional
+        Runs the batches (``executor.map``); default serial. A process pool
+        or a ``dask.distributed`` client gives the same results: the batches
+        are the same either way.
+    engine : {"auto", "numpy", "numba"}, optional
+        As for :func:`integrate`; ``"auto"`` is resolved here, in the calling
+        process, and the workers use that engine (so that they compute what
+        the serial run computes; a worker without numba then refuses
+        ``"numba"``).
+    method : {"etdrk4", "rk4", "waveform"}, optional
+        Integration method (:func:`integrate`).
+
+    Returns
+    -------
+    MonteCarloResult
+    """
+    profiles = list(profiles)
+    if not profiles:
+        raise ValueError("profiles must hold at least one runway")
+    if not (isinstance(batch, int) and batch > 0):
+        raise ValueError(f"batch must be a positive integer, got {batch!r}")
+    if duration is None:
+        from ..excitation.inputs import runway_geometry
+
+        V = positive("speed", speed, "m/s")
+        length = min(min(p.length for p in ([q] if tracks == 1 else q)) for q in profiles)
+        duration = (length + runway_geometry(plant.model).wheelbase) / V
+    if engine == "auto":
+        from ._kernels import compiled
+
+        engine = ("numba" if compiled(method) is not None and not getattr(plant, "stacked", 0)
+                  and method != "waveform" else "numpy")
+    chunks = [profiles[i:i + batch] for i in range(0, len(profiles), batch)]
+    args = ([plant] * len(chunks), chunks, [speed] * len(chunks), [duration] * len(chunks),
+            [dt] * len(chunks), [tracks] * len(chunks), [engine] * len(chunks), [method] * len(chunks))
+    parts = list(map(_summaries, *args) if executor is None else executor.map(_summaries, *args))
+    cat = [np.concatenate([p[i] for p in parts]) for i in range(5)]
+    return MonteCarloResult(tuple(g.name for g in plant.gears), *cat)

@@ -1,0 +1,216 @@
+"""Where the linear model holds: linear against nonlinear bumps and landings."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from ..exceptions import ModelError
+from .scenarios import landing_run, taxi_runs
+
+if TYPE_CHECKING:
+    from .plant import GroundPlant
+
+__all__ = ['LinearComparison', 'compare_bumps', 'compare_landings']
+
+
+# ---------------------------------------------------------------------------
+# linear against nonlinear
+
+
+@dataclass(frozen=True, eq=False)
+class LinearComparison:
+    """Peaks of nonlinear runs beside the linear plant's, over an amplitude.
+
+    Attributes
+    ----------
+    kind : str
+        ``"bump height (m)"`` or ``"sink rate (m/s)"``.
+    amplitude : ndarray
+        Bump heights (m) or sink rates (m/s).
+    nonlinear, linear : ndarray, shape (len(amplitude), 2)
+        Peak dynamic strut load over all gears (N, the load less the static
+        one) and peak pilot-station acceleration (m/s^2).
+    tolerance : float
+        Relative difference that marks the linear model invalid (-).
+    """
+
+    kind: str
+    amplitude: np.ndarray
+    nonlinear: np.ndarray
+    linear: np.ndarray
+    tolerance: float = 0.1
+
+    @property
+    def difference(self) -> np.ndarray:
+        """``|nonlinear - linear| / linear`` per amplitude and figure (-)."""
+        return np.abs(self.nonlinear - self.linear) / np.abs(self.linear)
+
+    @property
+    def limit(self):
+        """Smallest amplitude where either figure parts by more than the tolerance, or None."""
+        bad = np.flatnonzero((self.difference > self.tolerance).any(axis=1))
+        return float(self.amplitude[bad[0]]) if bad.size else None
+
+    def table(self) -> list[dict]:
+        """One row per amplitude (the package's ``table()``: rows as dicts).
+
+        Returns
+        -------
+        list of dict
+            ``amplitude`` (m or m/s), ``strut_nonlinear`` and ``strut_linear``
+            (peak dynamic strut load, N), ``pilot_nonlinear`` and
+            ``pilot_linear`` (m/s^2), their relative ``strut_difference`` and
+            ``pilot_difference`` (-), ``valid`` (both within the tolerance).
+        """
+        return [{"amplitude": float(a), "strut_nonlinear": float(nl[0]), "strut_linear": float(li[0]),
+                 "pilot_nonlinear": float(nl[1]), "pilot_linear": float(li[1]),
+                 "strut_difference": float(d[0]), "pilot_difference": float(d[1]),
+                 "valid": bool((d <= self.tolerance).all())}
+                for a, nl, li, d in zip(self.amplitude, self.nonlinear, self.linear, self.difference)]
+
+    def text(self) -> str:
+        """Readable table (kN, m/s^2, %).
+
+        Returns
+        -------
+        str
+        """
+        rows = [f"{self.kind:>16}{'strut nl kN':>13}{'lin kN':>9}{'diff %':>8}"
+                f"{'pilot nl':>10}{'lin':>8}{'diff %':>8}"]
+        for a, nl, li, d in zip(self.amplitude, self.nonlinear, self.linear, self.difference):
+            rows.append(f"{a:>16.4g}{nl[0] / 1e3:>13.2f}{li[0] / 1e3:>9.2f}{100 * d[0]:>8.1f}"
+                        f"{nl[1]:>10.3f}{li[1]:>8.3f}{100 * d[1]:>8.1f}")
+        bad = self.amplitude[(self.difference > self.tolerance).any(axis=1)]
+        rows.append(f"linear model within {100 * self.tolerance:g} % " + (
+            "except at " + ", ".join(f"{a:g}" for a in bad) if bad.size else "over the whole range"))
+        return "\n".join(rows)
+
+    def __str__(self):
+        return self.text()
+
+    def plot(self, ax=None):
+        """Relative difference (%) of both figures against the amplitude.
+
+        Parameters
+        ----------
+        ax : matplotlib.axes.Axes, optional
+            Axes to draw in; default a new figure.
+
+        Returns
+        -------
+        control.ControlPlot
+            The two differences (%) against the amplitude (m or m/s), and
+            the tolerance as a black dashed line, with a legend.
+        """
+        from ..plotting import STYLES, control_plot, new_axes
+
+        ax = new_axes(ax)
+        lines = []
+        for k, (marker, label) in enumerate((("o", "peak dynamic strut load"),
+                                             ("s", "peak pilot-station acceleration"))):
+            color, ls, _ = STYLES[k % len(STYLES)]
+            lines.extend(ax.plot(self.amplitude, 100 * self.difference[:, k], color=color, ls=ls,
+                                 marker=marker, lw=1.0, label=label))
+        lines.append(ax.axhline(100 * self.tolerance, color="k", ls="--", lw=0.8,
+                                label=f"tolerance {100 * self.tolerance:g} %"))
+        ax.set_xlabel(self.kind)
+        ax.set_ylabel("nonlinear vs linear (%)")
+        ax.grid(alpha=0.3)
+        legend = ax.legend(loc="best", fontsize="small")
+        return control_plot([lines], [[ax]], ax.figure, legend)
+
+
+def compare_bumps(plant: GroundPlant, heights, speed=20.0, length=5.0, dt=5e-4,
+                  tolerance=0.1) -> LinearComparison:
+    """Nonlinear against linear taxi runs over 1-cosine bumps of growing height.
+
+    Parameters
+    ----------
+    plant : GroundPlant
+    heights : array_like
+        Bump heights (m), > 0.
+    speed : float, optional
+        Ground speed (m/s); default 20.
+    length : float, optional
+        Bump length (m); default 5.
+    dt : float, optional
+        RK4 step (s); the linear run uses the same times.
+    tolerance : float, optional
+        Relative difference that marks the linear model invalid; default 0.1.
+
+    Returns
+    -------
+    LinearComparison
+    """
+    from ..excitation.inputs import taxi as linear_taxi
+    from ..excitation.profiles import one_minus_cosine
+
+    heights = np.atleast_1d(np.asarray(heights, dtype=float))
+    total = length + 25.0
+    bumps = [one_minus_cosine(h, length, total_length=total) for h in heights]
+    runs = taxi_runs(plant, bumps, speed, dt=dt)
+    model = plant.model
+    if any(g.actuator is None for g in plant.gears):
+        raise ModelError("compare_bumps needs a stroke output, i.e. an actuator, on every gear")
+    strokes = [f"stroke_{g.actuator[2:] if g.actuator.startswith('u_') else g.actuator}" for g in plant.gears]
+    k = np.array([l.strut.stiffness(l.static_stroke) for l in plant.laws])
+    c = np.array([l.strut.damping for l in plant.laws])
+    nl, li = [], []
+    for bump, run in zip(bumps, runs):
+        lin = linear_taxi(model, bump, speed, t=run.time, extend=True)
+        out = dict(zip(lin.output_labels, lin.outputs))
+        s = np.array([out[name] for name in strokes])
+        sd = np.gradient(s, run.time, axis=1)
+        nl.append([np.abs(run.strut_force - np.array([l.static_load for l in plant.laws])[:, None]).max(),
+                   run.pilot_peak])
+        li.append([np.abs(k[:, None] * s + c[:, None] * sd).max(), np.abs(out["floor_ddot"]).max()])
+    return LinearComparison("bump height (m)", heights, np.array(nl), np.array(li), tolerance)
+
+
+def compare_landings(plant: GroundPlant, sink_rates, duration=1.0, dt=2.5e-4,
+                     tolerance=0.1) -> LinearComparison:
+    """Nonlinear landings against :func:`aircraft_ss.excitation.landing_impact`, over the sink rate.
+
+    Parameters
+    ----------
+    plant : GroundPlant
+    sink_rates : array_like
+        Sink rates at touchdown (m/s), > 0.
+    duration : float, optional
+        Run length (s); default 1.
+    dt : float, optional
+        RK4 step (s); the linear run uses the same times.
+    tolerance : float, optional
+        Relative difference that marks the linear model invalid; default 0.1.
+
+    Returns
+    -------
+    LinearComparison
+        The nonlinear figures are the peak strut load (lift equal to weight,
+        so the gear starts unloaded) and pilot-station acceleration; the
+        linear ones the peak strut load above the static one and the peak
+        floor acceleration of the linear impact (weight carried from the
+        first instant, tyres that may pull).
+    """
+    from ..excitation.inputs import landing_impact
+
+    rates = np.atleast_1d(np.asarray(sink_rates, dtype=float))
+    model = plant.model
+    if any(g.actuator is None for g in plant.gears):
+        raise ModelError("compare_landings needs a stroke output, i.e. an actuator, on every gear")
+    strokes = [f"stroke_{g.actuator[2:] if g.actuator.startswith('u_') else g.actuator}" for g in plant.gears]
+    k = np.array([l.strut.stiffness(l.static_stroke) for l in plant.laws])
+    c = np.array([l.strut.damping for l in plant.laws])
+    nl, li = [], []
+    for vs in rates:
+        run = landing_run(plant, vs, duration=duration, dt=dt)
+        lin = landing_impact(model, vs, run.time)
+        out = dict(zip(lin.output_labels, lin.outputs))
+        s = np.array([out[name] for name in strokes])
+        sd = np.gradient(s, run.time, axis=1)
+        nl.append([run.strut_force.max(), run.pilot_peak])
+        li.append([np.abs(k[:, None] * s + c[:, None] * sd).max(), np.abs(out["floor_ddot"]).max()])
+    return LinearComparison("sink rate (m/s)", rates, np.array(nl), np.array(li), tolerance)

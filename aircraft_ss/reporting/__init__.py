@@ -1,0 +1,19 @@
+"""The top floor: the paper-reproduction report, the errata, the command line and safe file writes.
+"""
+
+from .._deprecation import lazy_module
+
+_EXPORTS = {
+    'Erratum': '.errata',
+    'ERRATA': '.errata',
+    'frequencies_without': '.errata',
+    'errata_table': '.errata',
+    'errata_markdown': '.errata',
+    'write_report': '.report',
+    'ReportError': '.report',
+    'MANIFEST': '.report',
+    'comfort_summary_markdown': '.report',
+}
+
+__all__ = list(_EXPORTS)
+__getattr__, __dir__ = lazy_module(__name__, _EXPORTS)

@@ -1,0 +1,334 @@
+"""Command line: ``aircraft-ss modes | errata | report | comfort``.
+
+Thin on purpose: each command calls the public functions a notebook user calls.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from ..exceptions import ModelError
+from ..model.shipped import load_model, paper_model, paper_results
+from ..model.variants import VARIANTS
+
+
+def _model(args):
+    if getattr(args, "model", None) is not None:
+        if not args.model.strip():
+            raise ModelError("--model: empty file name; leave --model out for the paper model")
+        return load_model(args.model, args.variant)
+    return paper_model(args.variant)
+
+
+def cmd_modes(args) -> int:
+    """``aircraft-ss modes``: natural frequencies (Hz) and dominant DOFs, as a table or JSON.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line (see :func:`build_parser`).
+
+    Returns
+    -------
+    int
+        Exit status, 0.
+    """
+    model = _model(args)
+    reference = None
+    if args.variant == "full" and args.model is None:
+        reference = paper_results()["table2"]["frequencies_hz"]
+    rows = model.modes().table(reference)
+    if args.json:
+        out = {
+            "model": model.description.name,
+            "variant": model.variant,
+            "dofs": list(model.dofs),
+            "frequencies_hz": [r["frequency_hz"] for r in rows],
+            "omega_rad_s": [r["omega_rad_s"] for r in rows],
+            "dominant_dof": [r["dominant_dof"] for r in rows],
+            "paper_hz": None if reference is None else list(reference),
+            "modes": rows,
+        }
+        print(json.dumps(out, indent=2))
+        return 0
+    print(f"{model.description.title} - variant {model.variant!r} ({model.n} DOF)")
+    head = f"{'mode':>4} {'f (Hz)':>9}"
+    if reference is not None:
+        head += f" {'paper (Hz)':>10} {'diff (Hz)':>9}"
+    print(head + "  dominant DOF")
+    for r in rows:
+        line = f"{r['mode']:>4} {r['frequency_hz']:>9.3f}"
+        if reference is not None:
+            line += f" {r['paper_hz']:>10.2f} {r['difference_hz']:>+9.4f}"
+        print(line + f"  {r['dominant_dof']} ({r['dominant_label']}, {100 * r['energy_share']:.0f}% of energy)")
+    return 0
+
+
+def _safe_write(path: Path, text: str, force: bool) -> None:
+    from ._safe_io import write_file
+
+    try:
+        write_file(path, text, overwrite=force)
+    except FileExistsError:
+        raise FileExistsError(f"{path} exists; use --force to overwrite it") from None
+
+
+def cmd_errata(args) -> int:
+    """``aircraft-ss errata``: the errata with their frequency tables (Markdown).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line (see :func:`build_parser`).
+
+    Returns
+    -------
+    int
+        Exit status, 0.
+    """
+    from .errata import errata_markdown
+
+    text = errata_markdown()
+    if args.out:
+        _safe_write(Path(args.out), text, args.force)
+        print(f"wrote {args.out}")
+    else:
+        print(text)
+    return 0
+
+
+def cmd_report(args) -> int:
+    """``aircraft-ss report``: write the paper-reproduction report (:func:`aircraft_ss.reporting.report.write_report`).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line (see :func:`build_parser`).
+
+    Returns
+    -------
+    int
+        Exit status, 0.
+    """
+    from .report import write_report
+
+    def progress(line: str) -> None:
+        print(f"aircraft-ss report: {line}", file=sys.stderr, flush=True)
+
+    progress = None if args.quiet else progress
+    if getattr(args, "model", None):
+        index = write_report(args.out, force=args.force, model=load_model(args.model, "full"),
+                             progress=progress)
+        print(f"wrote the report on {args.model}: {index}")
+        return 0
+    index = write_report(args.out, force=args.force, progress=progress)
+    print(f"wrote the reproduction report: {index}")
+    return 0
+
+
+def cmd_comfort(args) -> int:
+    """Run ``aircraft-ss comfort``: print the ride-comfort verdict.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        ``roughness_class`` (str), ``speed`` (m/s), ``weighting`` (str),
+        ``json`` (bool), ``model`` (a description file or None) and
+        ``occupant`` (a name or None: every occupant of the model, one
+        verdict each).
+
+    Returns
+    -------
+    int
+        Exit status 0.
+
+    Notes
+    -----
+    The numbers are those of :func:`aircraft_ss.comfort.verdict.comfort_verdict`,
+    :math:`a_w = [\\int |W_k H|^2 G_d(f/V)/V\\,df]^{1/2}`.
+
+    Examples
+    --------
+    >>> args = argparse.Namespace(roughness_class="C", speed=10.0, weighting="Wk",
+    ...                           json=False, model=None, occupant=None)
+    >>> cmd_comfort(args)             # doctest: +ELLIPSIS
+    Ride comfort: ISO 8608 class C runway at 10 m/s ...
+    0
+    """
+    from ..comfort.verdict import comfort_verdict
+
+    model = load_model(args.model, "full") if getattr(args, "model", None) else paper_model()
+    name = getattr(args, "occupant", None)
+    names = [model.topology.occupant(name).name] if name else [
+        o.name for o in model.topology.occupants] or [None]
+    verdicts = [comfort_verdict(model, args.roughness_class, args.speed,
+                                getattr(args, "weighting", "Wk"), occupant=o) for o in names]
+    if args.json:
+        out = verdicts[0][0] if len(verdicts) == 1 else {"occupants": [v for v, _ in verdicts]}
+        print(json.dumps(out, indent=2))
+        return 0
+    for k, (v, bc) in enumerate(verdicts):
+        if k:
+            print()
+        _print_verdict(v, bc, len(verdicts) > 1)
+    return 0
+
+
+def _print_verdict(v, bc, named):
+    dom = bc.dominant
+    rows = [
+        ("ISO 8608 class", v["roughness_class"]),
+        ("speed", f"{v['speed_m_s']:g} m/s ({3.6 * v['speed_m_s']:.3g} km/h)"),
+        (f"seat a_w ({v['weighting']})", f"{v['seat_a_w_m_s2']:.3g} m/s^2"),
+        ("comfort (ISO 2631-1 Annex C)", v["comfort"]),
+        ("head r.m.s. (unweighted)", f"{v['head_rms_unweighted_m_s2']:.3g} m/s^2"),
+        ("dominant mode", f"{dom.label} ({100 * dom.share:.0f}% of a_w^2)"),
+        (f"|{v['weighting']}| >= 1 band", f"{v['band_hz'][0]:.2f}-{v['band_hz'][1]:.2f} Hz"),
+        ("undamped modes in band", ", ".join(
+            f"#{m}" for m in v["undamped_modes_in_band"]) or "none"),
+        ("damped modes in band", ", ".join(
+            f"#{m}" for m in v["damped_pairs_in_band"]) or "none"),
+    ]
+    if v["weighting"] != "Wk":
+        rows.append(("note", f"{v['weighting']} on the vertical seat acceleration is not "
+                             "ISO 2631-1's choice (Wk is): non-standard"))
+    whose = f" of the {v['occupant']}" if named else ""
+    print(f"Ride comfort{whose}: ISO 8608 class {v['roughness_class']} runway at "
+          f"{v['speed_m_s']:g} m/s (one track, 0.5-80 Hz)")
+    for k, val in rows:
+        print(f"  {k:<30}{val}")
+
+
+def add_comfort_parser(subparsers):
+    """Add the ``comfort`` command to an ``argparse`` sub-parser set.
+
+    Parameters
+    ----------
+    subparsers : argparse._SubParsersAction
+        The result of ``parser.add_subparsers()``.
+
+    Returns
+    -------
+    argparse.ArgumentParser
+        The ``comfort`` parser (``--class``, ``--speed`` in m/s,
+        ``--weighting``, ``--model``, ``--occupant``, ``--json``), bound to
+        :func:`cmd_comfort`.
+
+    Notes
+    -----
+    The command prints :func:`aircraft_ss.comfort.verdict.comfort_verdict`,
+    :math:`a_w = [\\int |W_k H|^2 G_d(f/V)/V\\,df]^{1/2}`.
+
+    Examples
+    --------
+    >>> parser = argparse.ArgumentParser(prog="aircraft-ss")
+    >>> p = add_comfort_parser(parser.add_subparsers(dest="command"))
+    >>> args = parser.parse_args(["comfort", "--class", "B", "--speed", "20"])
+    >>> args.roughness_class, args.speed, args.json
+    ('B', 20.0, False)
+    """
+    from ..comfort import weightings
+    from ..excitation.profiles import ISO8608_CLASSES
+
+    p = subparsers.add_parser(
+        "comfort", help="ride comfort (ISO 2631-1) taxiing on an ISO 8608 random runway")
+    p.add_argument("--class", dest="roughness_class", default="C",
+                   choices=sorted(ISO8608_CLASSES) + sorted(c.lower() for c in ISO8608_CLASSES),
+                   metavar="CLASS", help="ISO 8608 roughness class A-H (default C)")
+    p.add_argument("--speed", type=float, default=10.0, help="taxi speed in m/s (default 10)")
+    p.add_argument("--weighting", default="Wk", choices=sorted(weightings.WEIGHTINGS),
+                   help="ISO 2631-1 weighting of the seat acceleration (default Wk)")
+    p.add_argument("--model", help="a model description file (TOML); default: the paper model")
+    p.add_argument("--occupant", metavar="NAME",
+                   help="the occupant whose seat is rated (default: every occupant, one verdict each)")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.set_defaults(func=cmd_comfort)
+    return p
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of ``aircraft-ss``.
+
+    Returns
+    -------
+    argparse.ArgumentParser
+        With the sub-commands ``modes``, ``errata``, ``report`` and ``comfort``.
+
+    Examples
+    --------
+    >>> build_parser().parse_args(["modes", "--variant", "pilot"]).variant
+    'pilot'
+    """
+    parser = argparse.ArgumentParser(
+        prog="aircraft-ss",
+        description="Ride dynamics of an aircraft with its pilot on board (SI units).")
+    from .._version import __version__
+
+    parser.add_argument("--version", action="version", version=f"aircraft-ss {__version__}")
+    parser.add_argument("--debug", action="store_true",
+                        help="show the full traceback of an error instead of one line")
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    p = sub.add_parser("modes", help="natural frequencies and dominant DOFs")
+    p.add_argument("--variant", choices=VARIANTS, default="full")
+    p.add_argument("--model", help="a model description file (TOML); default: the paper model")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.set_defaults(func=cmd_modes)
+
+    p = sub.add_parser("errata", help="the paper's errata with the frequency tables (Markdown)")
+    p.add_argument("--out", help="write to this file instead of printing")
+    p.add_argument("--force", action="store_true", help="overwrite --out if it exists")
+    p.set_defaults(func=cmd_errata)
+
+    p = sub.add_parser("report", help="write the paper-reproduction report")
+    p.add_argument("--out", required=True, help="output directory")
+    p.add_argument("--force", action="store_true",
+                   help="write into a non-empty directory that is not an earlier report")
+    p.add_argument("--quiet", action="store_true",
+                   help="no progress lines on stderr")
+    p.add_argument("--model", help="a model description file (TOML): the same analyses for "
+                                   "that model; default: the paper model and its reproduction")
+    p.set_defaults(func=cmd_report)
+
+    add_comfort_parser(sub)
+    return parser
+
+
+def main(argv=None) -> int:
+    """Entry point of the ``aircraft-ss`` console script.
+
+    Parameters
+    ----------
+    argv : list of str, optional
+        Arguments (default ``sys.argv[1:]``).
+
+    Returns
+    -------
+    int
+        Exit status: 0, or 2 after a one-line error message on stderr for a
+        bad model file, a refused output file or directory, a bad value or
+        any other failure (``--debug`` shows the traceback instead).
+    """
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if args.debug:
+        return args.func(args)
+    try:
+        return args.func(args)
+    except RecursionError:
+        print("aircraft-ss: error: input nested too deeply (RecursionError); "
+              "rerun with --debug for the traceback", file=sys.stderr)
+        return 2
+    except Exception as exc:   # every failure is one line and status 2, never a traceback
+        text = " ".join(str(exc).split()) or type(exc).__name__
+        if not isinstance(exc, (ValueError, OSError)):
+            text = f"{type(exc).__name__}: {text} (rerun with --debug for the traceback)"
+        print(f"aircraft-ss: error: {text}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

@@ -1,0 +1,95 @@
+"""Two runway tracks: coherence closed forms, identical tracks = one track, spectra vs simulation."""
+
+import numpy as np
+import pytest
+from scipy import integrate, special
+
+from aircraft_ss import comfort, paper_model
+from aircraft_ss.comfort.randomrunway import occupant_outputs, random_runway_rms, two_track_rms
+from aircraft_ss.excitation import taxi
+from aircraft_ss.excitation.profiles import iso8608
+from aircraft_ss.excitation.tracks import isotropic_coherence, two_track_profiles
+
+SEAT, HEAD = occupant_outputs(paper_model())
+ROLL = "phi_ddot"
+
+
+@pytest.fixture(scope="module")
+def model():
+    return paper_model()
+
+
+def test_coherence_is_the_isotropic_surface_integral():
+    # rho(n) = int S2(sqrt(n^2+m^2)) cos(2 pi m d) dm / int S2 dm with S2 ~ k^-(w+1)
+    d = 3.0
+    for w in (2.0, 2.5):
+        for n in (0.02, 0.1, 0.3):
+            S2 = lambda m: (n * n + m * m) ** (-(w + 1) / 2)
+            num = integrate.quad(S2, 0, np.inf, weight="cos", wvar=2 * np.pi * d)[0]
+            den = integrate.quad(S2, 0, np.inf)[0]
+            assert isotropic_coherence(n, d, waviness=w) == pytest.approx(num / den, rel=1e-6)
+    z = np.linspace(0.1, 5, 7)
+    assert np.allclose(isotropic_coherence(z / (2 * np.pi), 1.0), z * special.k1(z))
+    assert isotropic_coherence(0.0, 3.0) == 1.0 and isotropic_coherence(0.5, 0.0) == 1.0
+
+
+def test_identical_tracks_are_todays_one_track_figures(model):
+    one = random_runway_rms(model, "C", 10.0)
+    two = two_track_rms(model, "C", 10.0, outputs=(SEAT, HEAD, ROLL), coherence="identical")
+    assert f"{two.a_w:.2f}" == f"{one.a_w:.2f}"
+    assert two.a_w == pytest.approx(one.a_w, rel=1e-12)
+    assert two.rms[HEAD] == pytest.approx(one.head_rms, rel=1e-12)
+    assert two.rms[ROLL] < 1e-6 * two.rms[SEAT]          # one track excites no roll
+
+
+def test_independent_tracks_excite_roll_and_isotropic_lies_between(model):
+    outs = (SEAT, ROLL)
+    ind = two_track_rms(model, "C", 10.0, outputs=outs, coherence="independent")
+    iso = two_track_rms(model, "C", 10.0, outputs=outs, coherence="isotropic")
+    same = two_track_rms(model, "C", 10.0, outputs=outs, coherence="identical")
+    assert ind.rms[ROLL] > 0.1
+    assert ind.rms[ROLL] > iso.rms[ROLL] > same.rms[ROLL]
+    assert ind.a_w < iso.a_w < same.a_w
+    # the output spectrum is linear in the coherence: a mixture of the two extremes
+    rho = iso.rho
+    for o in outs:
+        assert np.allclose(iso.psd[o], rho * same.psd[o] + (1 - rho) * ind.psd[o],
+                           rtol=1e-9, atol=1e-12 * same.psd[SEAT].max())
+
+
+def test_profiles_have_the_coherence():
+    left, right = two_track_profiles("C", 4000.0, 3.0, seed=3, spacing=0.1)
+    assert np.array_equal(left.height, iso8608("C", 4000.0, seed=3, spacing=0.1).height)
+    # cross spectrum over auto spectrum from the harmonics, averaged over bands of 400
+    # (weighted by the spectrum, as the sums are)
+    L, R = np.fft.rfft(left.height), np.fft.rfft(right.height)
+    n = np.fft.rfftfreq(left.height.size, 0.1)
+    for lo in (0.02, 0.05, 0.1, 0.2):
+        sel = (n >= lo) & (n < lo + 400 / 4000.0)
+        ratio = np.sum(np.real(L[sel] * np.conj(R[sel]))) / np.sum(np.abs(L[sel]) ** 2)
+        expect = np.sum(np.abs(L[sel]) ** 2 * isotropic_coherence(n[sel], 3.0)) / np.sum(np.abs(L[sel]) ** 2)
+        assert ratio == pytest.approx(expect, abs=0.06)
+        assert np.sum(np.abs(R[sel]) ** 2) / np.sum(np.abs(L[sel]) ** 2) == pytest.approx(1, abs=0.15)
+    same = two_track_profiles("C", 100.0, 3.0, seed=3, coherence="identical")
+    assert np.array_equal(same[0].height, same[1].height)
+
+
+@pytest.mark.parametrize("coherence", ["independent", "isotropic"])
+def test_spectral_matches_two_track_simulation(model, coherence):
+    V, T = 10.0, 200.0
+    left, right = two_track_profiles("C", V * T, 3.0, seed=7, spacing=0.01,
+                                     band=(0.5 / V, 80.0 / V), coherence=coherence)
+    run = taxi(model, (left, right), V, tracks=2)
+    labels = list(run.output_labels)
+    seat, roll = (np.asarray(run.outputs[labels.index(o)]) for o in (SEAT, ROLL))
+    keep = run.time >= 10.0
+    r = two_track_rms(model, "C", V, outputs=(SEAT, ROLL), coherence=coherence)
+    assert comfort.evaluate(run.time, seat, "Wk", settle=10.0).a_w == pytest.approx(r.a_w, rel=0.05)
+    assert np.sqrt(np.mean(roll[keep] ** 2)) == pytest.approx(r.rms[ROLL], rel=0.05)
+
+
+def test_bad_coherence_and_separation(model):
+    with pytest.raises(ValueError, match="coherence='wavy'"):
+        two_track_rms(model, "C", 10.0, coherence="wavy")
+    with pytest.raises(ValueError, match="separation"):
+        isotropic_coherence(0.1, -1.0)

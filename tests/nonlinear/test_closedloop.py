@@ -1,0 +1,91 @@
+"""Active-gear designs on the nonlinear ground plant."""
+
+import numpy as np
+import pytest
+
+from aircraft_ss import active, paper_model
+from aircraft_ss.excitation import profiles as runway
+from aircraft_ss.nonlinear import GroundPlant
+from aircraft_ss.nonlinear.closedloop import ActuatorLimits, closed_loop_run, compare_nonlinear
+
+
+@pytest.fixture(scope="module")
+def model():
+    return paper_model()
+
+
+@pytest.fixture(scope="module")
+def plant(model):
+    return GroundPlant(model)
+
+
+@pytest.fixture(scope="module")
+def lqr(model):
+    return active.lqr_design(model)
+
+
+def test_small_runway_without_limits_matches_the_linear_closed_loop(plant, lqr):
+    smooth = runway.iso8608("A", 60.0, seed=8608)
+    cmp = compare_nonlinear(plant, [lqr], smooth, 10.0, 3.0, limits=ActuatorLimits(1e9, 2e-3))
+    assert cmp.nonlinear[0] == pytest.approx(cmp.linear[0], rel=0.03)
+    assert cmp.passive_nonlinear == pytest.approx(cmp.passive_linear, rel=0.01)
+    assert cmp.nonlinear[0] < 0.8 * cmp.passive_nonlinear  # the design works on the nonlinear plant
+    assert cmp.saturated[0] == 0 and "SATURATES" not in cmp.text()
+
+
+def test_a_design_that_saturates_says_so(plant, lqr):
+    rough = runway.iso8608("C", 60.0, seed=8608)
+    limits = ActuatorLimits(force=5e3, lag=0.01)
+    res = closed_loop_run(plant, lqr, rough, 10.0, 2.0, limits=limits)
+    assert res.saturated > 0
+    assert np.abs(res.force).max() <= limits.force * (1 + 1e-5)  # the lag never overshoots (to 1e-5)
+    assert "SATURATES" in str(res)
+
+
+@pytest.fixture(scope="module")
+def lqg(model):
+    return active.lqg_design(model)
+
+
+def test_lqg_on_the_nonlinear_plant_matches_the_linear_closed_loop(plant, lqg):
+    # its Kalman filter has a pole near -1.5e5 1/s: ETDRK4 steps the linearised loop
+    # exactly, so 1 ms is enough, and halving the step changes nothing visible
+    smooth = runway.iso8608("A", 60.0, seed=8608)
+    cmp = compare_nonlinear(plant, [lqg], smooth, 10.0, 3.0, limits=ActuatorLimits(1e9, 2e-3))
+    assert cmp.nonlinear[0] == pytest.approx(cmp.linear[0], rel=0.03)
+    assert cmp.nonlinear[0] < 0.8 * cmp.passive_nonlinear
+    fine = closed_loop_run(plant, lqg, smooth, 10.0, 3.0, dt=5e-4, limits=ActuatorLimits(1e9, 2e-3))
+    a, b = cmp.runs[0].run.seat_acceleration, fine.run.seat_acceleration[::2]
+    assert np.abs(a - b).max() <= 1e-5 * np.abs(b).max()
+
+
+def test_etdrk4_closed_loop_equals_rk4_at_a_fine_step(plant, lqr):
+    rough = runway.iso8608("C", 60.0, seed=8608)
+    limits = ActuatorLimits(force=10e3)
+    etd = closed_loop_run(plant, lqr, rough, 10.0, 1.5, limits=limits)  # saturates
+    rk4 = closed_loop_run(plant, lqr, rough, 10.0, 1.5, dt=2.5e-4, limits=limits, method="rk4")
+    assert etd.saturated > 0
+    a, b = etd.run.seat_acceleration, rk4.run.seat_acceleration[::4]
+    assert np.abs(a - b).max() <= 1e-4 * np.abs(b).max()
+    assert np.abs(etd.force - rk4.force[:, ::4]).max() <= 1e-3 * etd.limits.force
+
+
+def test_waveform_closed_loop_equals_etdrk4(plant, lqg):
+    rough = runway.iso8608("C", 60.0, seed=8608)
+    limits = ActuatorLimits(force=10e3)
+    etd = closed_loop_run(plant, lqg, rough, 10.0, 2.0, limits=limits)
+    wave = closed_loop_run(plant, lqg, rough, 10.0, 2.0, limits=limits, method="waveform")
+    assert etd.saturated > 0.05  # windows where the actuators saturate: halved, then ETDRK4
+    a, b = wave.run.seat_acceleration, etd.run.seat_acceleration
+    assert np.abs(a - b).max() <= 1e-4 * np.abs(b).max()
+    assert np.abs(wave.force - etd.force).max() <= 1e-4 * limits.force
+
+
+def test_a_step_too_coarse_for_the_closed_loop_is_refused(plant, lqg):
+    rough = runway.iso8608("C", 60.0, seed=8608)
+    with pytest.raises(ValueError, match="too coarse for the closed loop of 'lqg'"):
+        closed_loop_run(plant, lqg, rough, 10.0, 1.0, dt=5e-4, method="rk4")
+    with pytest.raises(ValueError, match="method must be one of"):
+        closed_loop_run(plant, lqg, rough, 10.0, 1.0, method="euler")
+    with pytest.raises(ValueError, match="ActuatorLimits.lag"):
+        ActuatorLimits(lag=0.0)
