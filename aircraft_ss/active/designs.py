@@ -594,9 +594,7 @@ def lqg_design(model, *, gain=None, speed: float = 10.0, roughness_class: float 
     occupant : str, optional
         The occupant of the ``seat`` and ``head`` weights (see :func:`lqr_cost`).
     **weights : float
-        LQR cost weights, see :func:`lqr_cost`. The former name of
-        ``roughness_class``, ``roughness``, still works with a
-        ``DeprecationWarning``.
+        LQR cost weights, see :func:`lqr_cost`.
 
     Returns
     -------
@@ -660,9 +658,6 @@ def lqg_design(model, *, gain=None, speed: float = 10.0, roughness_class: float 
     plant = _as_plant(model)
     identifier("name", name)
     speed = check_speed(speed)
-    if "roughness" in weights:
-        warnings.warn("lqg_design: roughness is deprecated, use roughness_class", DeprecationWarning, stacklevel=2)
-        roughness_class = weights.pop("roughness")
     gd0 = roughness_level(roughness_class)
     noise = {}
     for arg, value, unit in (("acc_noise", acc_noise, "m/s^2/sqrt(Hz)"),

@@ -24,7 +24,6 @@ frequencies are rad/s in python-control calls and Hz in tables and plots.
 from __future__ import annotations
 
 import dataclasses
-import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
@@ -129,19 +128,6 @@ class ModalTable(DampedModes):
     actuators: tuple[str, ...] = ()
     sensors: tuple[str, ...] = ()
     tol: float = 1e-8
-
-    @property
-    def eigenvalues(self) -> np.ndarray:
-        """Deprecated name of :attr:`poles` (1/s)."""
-        warnings.warn("ModalTable.eigenvalues is deprecated; use poles", DeprecationWarning, stacklevel=2)
-        return self.poles
-
-    @property
-    def damping(self) -> np.ndarray:
-        """Deprecated name of :attr:`zeta` (damping ratio, dimensionless)."""
-        warnings.warn("ModalTable.damping is deprecated; use zeta (the damping ratio)",
-                      DeprecationWarning, stacklevel=2)
-        return self.zeta
 
     @property
     def uncontrollable(self) -> np.ndarray:

@@ -12,7 +12,6 @@ with the delays of the gears' wheelbase at the taxi speed (m/s):
 
 from __future__ import annotations
 
-import warnings
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -205,7 +204,7 @@ def bump_run(model: Model, height: float = 0.05, length: float = 6.0, speed: flo
 
 
 def rough_run(model: Model, roughness_class: str = "C", speed: float = 10.0,
-              duration: float = 30.0, dt: float = 2e-3, seed: int = 8608, *, roughness=None) -> Run:
+              duration: float = 30.0, dt: float = 2e-3, seed: int = 8608) -> Run:
     r"""A random ISO 8608 runway crossed at constant speed (one track).
 
     Parameters
@@ -220,8 +219,6 @@ def rough_run(model: Model, roughness_class: str = "C", speed: float = 10.0,
         Record length and step (s); defaults 30 s and 2 ms.
     seed : int, optional
         Seed of the random phases (fixed by default, so runs repeat).
-    roughness : str, optional
-        Deprecated name of ``roughness_class`` (a ``DeprecationWarning``).
 
     Returns
     -------
@@ -245,9 +242,6 @@ def rough_run(model: Model, roughness_class: str = "C", speed: float = 10.0,
     >>> run.name, run.inputs.shape, bool(abs(run.inputs[:, 0]).max() == 0.0)
     ('iso8608_C', (3, 5000), True)
     """
-    if roughness is not None:
-        warnings.warn("rough_run: roughness is deprecated, use roughness_class", DeprecationWarning, stacklevel=2)
-        roughness_class = roughness
     _check_run_args(speed, duration, dt)
     _runway.iso8608_level(roughness_class, "roughness_class")
     profile = _runway.iso8608(roughness_class, speed * duration + 1.0, seed=seed)

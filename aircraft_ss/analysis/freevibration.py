@@ -28,7 +28,7 @@ def _initial_state(model: Model, x0: Mapping[str, float]) -> np.ndarray:
 
 
 def free_vibration(model: Model, x0: Mapping[str, float] | None = None, duration: float = 2.0,
-                   damping: bool = False, n_samples: int = 2001, *, T=None) -> control.TimeResponseData:
+                   damping: bool = False, n_samples: int = 2001) -> control.TimeResponseData:
     """Free vibration from an initial displacement, by ``control.initial_response``.
 
     Parameters
@@ -46,8 +46,6 @@ def free_vibration(model: Model, x0: Mapping[str, float] | None = None, duration
         drops every damper.
     n_samples : int, optional
         Number of time samples, uniformly spaced from 0 to ``duration``.
-    T : float, optional
-        Deprecated name of ``duration`` (s); gives a ``DeprecationWarning``.
 
     Returns
     -------
@@ -81,9 +79,6 @@ def free_vibration(model: Model, x0: Mapping[str, float] | None = None, duration
             raise ValueError(f"x0: the {model.variant!r} variant has no gear, so no default "
                              "initial tyre displacement; give x0 by DOF")
         x0 = {model.topology.gears[0].tyre: 0.001}
-    if T is not None:
-        warnings.warn("free_vibration: T is deprecated, use duration (s)", DeprecationWarning, stacklevel=2)
-        duration = T
     duration = positive("duration", duration, "s")
     if int(n_samples) < 2:
         raise ValueError(f"n_samples must be at least 2, got {n_samples!r}")
@@ -164,13 +159,6 @@ class DampedModes:
     vectors: np.ndarray = field(repr=False)
     left_vectors: np.ndarray = field(repr=False)
     condition: float = 1.0
-
-    @property
-    def wn_hz(self) -> np.ndarray:
-        """Deprecated name of :attr:`frequency_hz` (Hz)."""
-        warnings.warn("DampedModes.wn_hz is deprecated; use frequency_hz (the same "
-                      "natural frequency |p|/2pi, Hz)", DeprecationWarning, stacklevel=2)
-        return self.frequency_hz
 
     def table(self) -> list[dict]:
         """Table rows as dicts (the package's ``table()``: a list of dicts, one per row).

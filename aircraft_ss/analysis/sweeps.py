@@ -287,12 +287,6 @@ class SweepResult:
         """
         return self.omega.shape[0]
 
-    @property
-    def damping(self) -> str | None:
-        """Deprecated name of :attr:`damping_method`."""
-        warnings.warn("SweepResult.damping is deprecated, use damping_method", DeprecationWarning, stacklevel=2)
-        return self.damping_method
-
     def to_dict(self) -> dict:
         """Plain-Python (JSON-ready) content: lists, floats and strings; SI and Hz.
 
@@ -539,7 +533,7 @@ def _pair_poles(lam: np.ndarray, q: np.ndarray) -> np.ndarray:
 
 
 def sweep(model, params: Mapping[str, object], modes: bool = False, damping_method="modal",
-          track: bool = True, *, damping=None) -> SweepResult:
+          track: bool = True) -> SweepResult:
     """Natural frequencies of N variants of a model, batched.
 
     Parameters
@@ -564,8 +558,6 @@ def sweep(model, params: Mapping[str, object], modes: bool = False, damping_meth
         Order the columns by mode identity (MAC tracking, default True);
         meaningful for a 1-D ordered sweep only. With False the columns are
         sorted by frequency in each variant (use it for a Monte Carlo design).
-    damping : {True, "modal", "exact", False}, optional
-        Deprecated name of ``damping_method`` (a ``DeprecationWarning``).
 
     Returns
     -------
@@ -619,9 +611,6 @@ def sweep(model, params: Mapping[str, object], modes: bool = False, damping_meth
     >>> print(np.round(r.frequencies_hz[:, 0], 2))      # the pelvis mode, Hz
     [2.06 2.55 2.86 3.09 3.26]
     """
-    if damping is not None:
-        warnings.warn("sweep: damping is deprecated, use damping_method", DeprecationWarning, stacklevel=2)
-        damping_method = damping
     desc = as_description(model)
     method = _DAMPING.get(damping_method if isinstance(damping_method, (bool, str, type(None))) else "?", "?")
     if method == "?":

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-import warnings
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -241,13 +240,6 @@ class ModeShare:
     zeta: float
     dominant: str
     share: float
-
-    @property
-    def wn_hz(self) -> float:
-        """Deprecated name of :attr:`frequency_hz` (natural frequency, Hz)."""
-        warnings.warn("ModeShare.wn_hz is deprecated; use frequency_hz (the natural frequency "
-                      "|p|/2pi, Hz)", DeprecationWarning, stacklevel=2)
-        return self.frequency_hz
 
     @property
     def label(self) -> str:

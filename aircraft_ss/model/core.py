@@ -249,7 +249,7 @@ class Model:
                 self.description, self.M, self.K, result.shapes, self.labels))
         return result
 
-    def frequency_sensitivities(self, include_damping: bool = False, *, damping=None):
+    def frequency_sensitivities(self, include_damping: bool = False):
         """Analytic derivatives of every natural frequency w.r.t. every parameter.
 
         See :func:`aircraft_ss.model.sensitivity.frequency_sensitivities`.
@@ -259,8 +259,6 @@ class Model:
         include_damping : bool, optional
             Also list the damping parameters (their columns are zero: the
             undamped frequencies do not depend on damping). Default False.
-        damping : bool, optional
-            Deprecated name of ``include_damping`` (a ``DeprecationWarning``).
 
         Returns
         -------
@@ -278,12 +276,6 @@ class Model:
         """
         from .sensitivity import frequency_sensitivities
 
-        if damping is not None:
-            import warnings
-
-            warnings.warn("frequency_sensitivities: damping is deprecated, use include_damping",
-                          DeprecationWarning, stacklevel=2)
-            include_damping = damping
         return frequency_sensitivities(self, include_damping)
 
     def to_statespace(self, damping: bool = True, name: str | None = None,

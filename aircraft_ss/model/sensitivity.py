@@ -22,7 +22,6 @@ and ``dK/dp``, ``dM/dp`` follow from the one assembly rule
 
 from __future__ import annotations
 
-import warnings
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -370,7 +369,7 @@ def _beam_derivatives(desc, names):
     return (a.K[0::2] - a.K[1::2]) / (2 * h), (a.M[0::2] - a.M[1::2]) / (2 * h)
 
 
-def frequency_sensitivities(model, include_damping: bool = False, *, damping=None) -> SensitivityResult:
+def frequency_sensitivities(model, include_damping: bool = False) -> SensitivityResult:
     """Analytic derivatives of every natural frequency with respect to every parameter.
 
     Parameters
@@ -381,8 +380,6 @@ def frequency_sensitivities(model, include_damping: bool = False, *, damping=Non
         Also list the damping parameters (their columns are zero: the
         undamped natural frequencies do not depend on damping). Default False.
     damping : bool, optional
-        Deprecated name of ``include_damping`` (a ``DeprecationWarning``).
-
     Returns
     -------
     SensitivityResult
@@ -421,10 +418,6 @@ def frequency_sensitivities(model, include_damping: bool = False, *, damping=Non
     >>> print(name, round(value, 2))
     k_uh 0.47
     """
-    if damping is not None:
-        warnings.warn("frequency_sensitivities: damping is deprecated, use include_damping",
-                      DeprecationWarning, stacklevel=2)
-        include_damping = damping
     desc = model.description
     names = [p for p, par in desc.parameters.items() if include_damping or par.dimension != "damping"]
     modes = model.modes()

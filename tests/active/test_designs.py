@@ -330,9 +330,6 @@ def test_design_argument_errors(plant):
         lqg_design(plant, roughness_class="Z")
     with pytest.raises(ValueError, match="roughness_class: Gd"):
         lqg_design(plant, roughness_class=-1e-6)
-    with pytest.warns(DeprecationWarning, match="roughness_class"), \
-            pytest.raises(ValueError, match="roughness_class: unknown ISO 8608 class 'Z'"):
-        lqg_design(plant, roughness="Z")
     with pytest.raises(ValueError, match="acc_noise must be finite and > 0 m/s\\^2/sqrt\\(Hz\\)"):
         lqg_design(plant, acc_noise=0.0)
     with pytest.raises(ValueError, match="stroke_noise must be a number"):
@@ -387,8 +384,7 @@ def test_run_errors(model):
         rough_run(model, speed=-1.0)
     with pytest.raises(ValueError, match="roughness_class: unknown ISO 8608 class"):
         rough_run(model, roughness_class="Q")
-    with pytest.warns(DeprecationWarning, match="use roughness_class"):
-        assert rough_run(model, roughness="a", duration=1.0).name == "iso8608_A"
+    assert rough_run(model, roughness_class="a", duration=1.0).name == "iso8608_A"
     with pytest.raises(ValueError, match="dt must be a number"):
         rough_run(model, dt="fast")
     with pytest.raises(ValueError, match="duration must be at least"):

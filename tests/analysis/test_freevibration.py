@@ -76,16 +76,14 @@ def test_bad_arguments(model):
         free_vibration(model, n_samples=1)
 
 
-def test_duration_and_the_deprecated_T_agree(model):
+def test_duration_sets_the_end_of_the_record(model):
     new = free_vibration(model, duration=0.5, n_samples=101)
-    with pytest.warns(DeprecationWarning, match="use duration"):
-        old = free_vibration(model, T=0.5, n_samples=101)
-    np.testing.assert_array_equal(new.time, old.time)
-    assert new.time[-1] == 0.5
-    np.testing.assert_array_equal(new.outputs, old.outputs)
+    assert new.time[-1] == 0.5 and len(new.time) == 101
+    with pytest.raises(TypeError, match="T"):            # the name of 0.1, removed in 0.2
+        free_vibration(model, T=0.5, n_samples=101)
 
 
-def test_damped_frequency_and_the_deprecated_wn_hz(model):
+def test_damped_frequency(model):
     dm = damped_modes(model)
     wd = np.abs(dm.poles.imag) / (2 * np.pi)
     np.testing.assert_allclose(dm.damped_frequency_hz, wd, rtol=1e-15)
@@ -94,8 +92,7 @@ def test_damped_frequency_and_the_deprecated_wn_hz(model):
     np.testing.assert_allclose(dm.damped_frequency_hz[osc],
                                dm.frequency_hz[osc] * np.sqrt(1 - dm.zeta[osc] ** 2), rtol=1e-12)
     assert np.all(dm.damped_frequency_hz[~osc] == 0)
-    with pytest.warns(DeprecationWarning, match="frequency_hz"):
-        assert dm.wn_hz is dm.frequency_hz
+    assert not hasattr(dm, "wn_hz")                        # the name of 0.1, removed in 0.2
 
 
 def test_eigenvectors_are_those_of_the_plant(model):

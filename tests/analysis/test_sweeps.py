@@ -272,11 +272,8 @@ def test_damping_ratios_for_proportional_damping(beta):
     np.testing.assert_allclose(modal.damping_ratios, closed, rtol=1e-10)
     np.testing.assert_allclose(exact.damping_ratios, closed, rtol=1e-8)
     assert exact.damping_method == "exact" and modal.damping_method == "modal"
-    with pytest.warns(DeprecationWarning, match="damping_method"):
-        assert exact.damping == "exact"
-    with pytest.warns(DeprecationWarning, match="use damping_method"):
-        old = sweep(desc, params, damping="exact")
-    np.testing.assert_array_equal(old.damping_ratios, exact.damping_ratios)
+    with pytest.raises(TypeError, match="damping"):        # the name of 0.1, removed in 0.2
+        sweep(desc, params, damping="exact")
     if beta > 0.1:
         assert (exact.poles.imag == 0).any() and (closed > 1).any()
 

@@ -167,8 +167,8 @@ def test_str_largest_and_plot(model):
     ticks = [t.get_text() for t in image.axes.get_xticklabels()]
     assert ticks[0] == "m_tn" and len(ticks) == len(set(ticks)) and "l_t" in ticks
     full = frequency_sensitivities(model, include_damping=True)
-    with pytest.warns(DeprecationWarning, match="include_damping"):
-        assert frequency_sensitivities(model, damping=True).names == full.names
+    with pytest.raises(TypeError, match="damping"):        # the name of 0.1, removed in 0.2
+        frequency_sensitivities(model, damping=True)
     assert full.plot(skip_zero=False).lines[0, 0][0].get_array().shape == (11, 40)
     assert full.plot().lines[0, 0][0].get_array().shape == (11, 28)
 
