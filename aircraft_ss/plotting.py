@@ -643,3 +643,18 @@ def draw_pole_zero_map(pzmap, *, ax=None, full: bool = False, band_hz=RIDE_BAND_
     ax.set_title(title or f"{pzmap.title}\n({band})", fontsize="medium")
     legend = ax.legend(fontsize="small", loc="lower left")
     return control_plot([lines], [[ax]], ax.figure, legend)
+
+
+#: Names of version 0.1 that moved out of this module (grids are computed, not drawn).
+_RELOCATED = {"frequency_grid": "aircraft_ss.algorithms.grids.frequency_grid"}
+
+
+def __getattr__(name):
+    if name in _RELOCATED:
+        from ._deprecation import warn_deprecated
+
+        warn_deprecated(f"aircraft_ss.plotting.{name}", _RELOCATED[name])
+        from .algorithms import grids
+
+        return getattr(grids, name)
+    raise AttributeError(f"module 'aircraft_ss.plotting' has no attribute {name!r}")

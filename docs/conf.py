@@ -122,7 +122,7 @@ def api_text():
                   "   :no-members:", "", f".. currentmodule:: {full}", "", ".. autosummary::", ""]
         gathered = gathered_names(module, modules)
         if gathered:
-            parts += [f"   ~{target}" for target in gathered.values()] + [""]
+            parts += [f"   ~{target.removeprefix(full + '.')}" for target in gathered.values()] + [""]
             continue
         parts += [f"   {n}" for n in public_names(module)]
         parts += [""]

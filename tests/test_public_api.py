@@ -22,11 +22,9 @@ API = json.loads((Path(__file__).parent / "data" / "public_api_0.1.json").read_t
 #: Modules of 0.1 whose path is now a floor (their names are the floor's own).
 FLOORS_OF_0_1 = {"aircraft_ss.active", "aircraft_ss.comfort", "aircraft_ss.excitation", "aircraft_ss.model",
                  "aircraft_ss.nonlinear"}
-#: Names of 0.1 renamed in 0.2: old name -> new name.
-RENAMED = {"taxi": "taxi_run", "landing": "landing_run", "takeoff": "takeoff_run",
-           "compare_designs": "compare_nonlinear", "ActiveComparison": "NonlinearComparison",
-           "occupant": "occupant_chain", "connect": "connect_by_name", "series": "series_by_name",
-           "feedback": "close_loop_by_name"}
+#: Names of 0.1 that moved or were renamed in 0.2 although their module stayed.
+MOVED_NAMES = {("aircraft_ss.nonlinear", "taxi"), ("aircraft_ss.nonlinear", "landing"),
+               ("aircraft_ss.nonlinear", "takeoff"), ("aircraft_ss.plotting", "frequency_grid")}
 
 
 def _cases():
@@ -47,9 +45,8 @@ def test_every_name_of_0_1_still_resolves(module, name):
         mod = importlib.import_module(module)
         obj = getattr(mod, name)
     deprecations = [w for w in caught if issubclass(w.category, DeprecationWarning)]
-    moved = module not in FLOORS_OF_0_1 and module != "aircraft_ss"
-    if module in FLOORS_OF_0_1 and name in RENAMED:
-        moved = True
+    moved = getattr(mod, "_MOVED", None) is not None and not getattr(mod, "_EXPORTS", None) \
+        or (module, name) in MOVED_NAMES
     if module == "aircraft_ss" and name in ("runway", "ridecomfort", "robust", "transmissibility", "polezero"):
         # a module of 0.1: resolving it is silent, its names warn (checked under its own path)
         assert obj.__name__ == f"aircraft_ss.{name}"

@@ -26,7 +26,7 @@ import scipy.linalg
 
 
 def phi_functions(L, h, kmax=3):
-    """``phi_0 .. phi_kmax`` of ``h L`` from one exponential of an augmented matrix.
+    """The functions ``phi_0`` to ``phi_kmax`` of ``h L`` from one exponential of an augmented matrix.
 
     Parameters
     ----------

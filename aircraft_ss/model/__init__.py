@@ -56,6 +56,8 @@ _EXPORTS = {
     'parameter_derivatives': '.sensitivity',
     'paper_model': '.shipped',
     'load_model': '.shipped',
+    'paper_results': '.shipped',
+    'paper_description': '.shipped',
     'flexible_description': '.shipped',
     'flexible_model': '.shipped',
     'rigid_counterpart': '.shipped',

@@ -16,7 +16,8 @@ from .description import Body, Description, Parameter
 from .reader import parse_description, read_description, tomllib
 from .variants import make_variant, subset
 
-__all__ = ['paper_model', 'load_model', 'flexible_description', 'flexible_model', 'rigid_counterpart', 'FLEXIBLE_FILE']
+__all__ = ['paper_model', 'load_model', 'paper_results', 'paper_description', 'flexible_description',
+           'flexible_model', 'rigid_counterpart', 'FLEXIBLE_FILE']
 
 
 def load_model(path: str | Path, variant: str = "full") -> Model:

@@ -181,7 +181,7 @@ def test_batched_sweep_over_bending_stiffness_matches_single_models(flex):
     from aircraft_ss.analysis.sweeps import sweep
     EI = flex.description.value("EI_f")
     factors = np.array([1.0, 4.0, 16.0])
-    res = sweep(flex, {"EI_f": EI * factors}, track=False, damping=False)
+    res = sweep(flex, {"EI_f": EI * factors}, track=False, damping_method=None)
     for k, f in enumerate(factors):
         single = flexible_model(EI_f=EI * f).modes().frequencies_hz
         assert np.allclose(res.frequencies_hz[k], single, rtol=1e-9)
