@@ -107,14 +107,22 @@ def gathered_names(module, modules):
     return out
 
 
+#: Fewest public modules the walk must find: a move into a subpackage the walk
+#: does not enter fails the build instead of shrinking the reference.
+MIN_MODULES = 55
+
+
 def _all_modules():
-    return [importlib.import_module(f"aircraft_ss.{m}") for m in public_modules()]
+    names = public_modules()
+    if len(names) < MIN_MODULES:
+        raise RuntimeError(f"the API walk found only {len(names)} public modules (at least {MIN_MODULES} expected)")
+    return [importlib.import_module(f"aircraft_ss.{m}") for m in names]
 
 
 def api_text():
     """The reStructuredText of the API page, one section per module."""
     parts = []
-    modules = [importlib.import_module(f"aircraft_ss.{name}") for name in public_modules()]
+    modules = _all_modules()
     for name, module in zip(public_modules(), modules):
         full = f"aircraft_ss.{name}"
         underline = "-" if "." not in name and hasattr(module, "__path__") else "~"
