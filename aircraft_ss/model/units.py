@@ -36,6 +36,10 @@ _UNITS: dict[str, tuple[float, tuple[int, int, int, int]]] = {
     "cm": (1e-2, _L),
     "mm": (1e-3, _L),
     "km": (1e3, _L),
+    # international foot, inch and statute mile (exact by definition: 1 in = 25.4 mm)
+    "ft": (0.3048, _L),
+    "in": (0.0254, _L),
+    "mi": (1609.344, _L),
     "s": (1.0, _T),
     "ms": (1e-3, _T),
     "min": (60.0, _T),
