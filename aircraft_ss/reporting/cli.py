@@ -1,4 +1,4 @@
-"""Command line: ``aircraft-ss modes | errata | report | comfort``.
+"""Command line: ``aircraft-ss modes | errata | report | comfort | runway``.
 
 Thin on purpose: each command calls the public functions a notebook user calls.
 """
@@ -294,6 +294,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_report)
 
     add_comfort_parser(sub)
+    from ..roughness.report import add_runway_parser
+
+    add_runway_parser(sub)
     return parser
 
 

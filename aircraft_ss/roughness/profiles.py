@@ -32,7 +32,7 @@ from pathlib import Path
 import numpy as np
 
 from .._checks import positive
-from ..runway import Profile, iso8608, one_minus_cosine, step
+from ..runway import Profile, iso8608, one_minus_cosine, ramp
 from ..units import UnitError, parse_quantity
 
 __all__ = ["Gap", "MeasuredProfile", "ProfileError", "read_profile", "length_unit",
@@ -594,7 +594,7 @@ def read_profile(path, *, distance=None, elevation=None, columns=None, distance_
 
 
 def synthetic_runway(length: float = 3000.0, spacing: float = 0.025, seed: int = 23,
-                     roughness_class: str = "B") -> Profile:
+                     roughness_class: str = "A") -> Profile:
     """A synthetic runway: ISO 8608 random roughness with a few known features.
 
     Parameters
@@ -606,14 +606,14 @@ def synthetic_runway(length: float = 3000.0, spacing: float = 0.025, seed: int =
     seed : int, optional
         Random seed of the roughness.
     roughness_class : str, optional
-        ISO 8608 class of the random part; default ``"B"``.
+        ISO 8608 class of the random part; default ``"A"``.
 
     Returns
     -------
     Profile
-        The random profile (:func:`aircraft_ss.runway.iso8608`) plus a 30 mm
-        1-cosine bump 6 m long at 30 % of the length, a 20 mm dip 20 m long
-        at 55 %, and a 10 mm step up at 80 %.
+        The random profile (:func:`aircraft_ss.runway.iso8608`) plus a 20 mm
+        1-cosine bump 8 m long at 30 % of the length, a 15 mm 1-cosine dip
+        20 m long at 55 %, and a 10 mm ramp up over 2 m at 80 %.
 
     Examples
     --------
@@ -624,12 +624,13 @@ def synthetic_runway(length: float = 3000.0, spacing: float = 0.025, seed: int =
     base = iso8608(roughness_class, length, seed=seed, spacing=spacing)
     x = base.distance
     h = base.height.copy()
-    for height, size, at in ((0.03, 6.0, 0.30), (-0.02, 20.0, 0.55)):
+    for height, size, at in ((0.02, 8.0, 0.30), (-0.015, 20.0, 0.55)):
         bump = one_minus_cosine(height, size, at * length, total_length=length, spacing=spacing)
         h += np.interp(x, bump.distance, bump.height)
-    stp = step(0.01, 0.8 * length, total_length=length, spacing=spacing)
-    h += np.interp(x, stp.distance, stp.height)
-    return Profile(x, h, f"synthetic {length / 1e3:g} km runway (ISO 8608 class {roughness_class} + bump, dip, step)")
+    up = ramp(0.01, 2.0, 0.8 * length, total_length=length, spacing=spacing)
+    h += np.interp(x, up.distance, up.height)
+    return Profile(x, h, f"synthetic {length / 1e3:g} km runway (ISO 8608 class {roughness_class} "
+                         "+ bump, dip, ramp)")
 
 
 def write_profile_csv(profile: Profile, path, unit: str = "m", overwrite: bool = False):

@@ -41,8 +41,8 @@ def length_value(value, argument: str) -> float:
     Parameters
     ----------
     value : float or str
-        The length (m), or ``"<number> <unit>"`` with a length unit of
-        :mod:`aircraft_ss.units`.
+        The length (m; a string holding only a number is in m too), or
+        ``"<number> <unit>"`` with a length unit of :mod:`aircraft_ss.units`.
     argument : str
         Argument name for the message.
 
@@ -56,7 +56,7 @@ def length_value(value, argument: str) -> float:
     >>> length_value("12 ft", "length"), length_value(0.006, "limit")
     (3.6576, 0.006)
     """
-    if isinstance(value, str):
+    if isinstance(value, str) and not _plain_number(value):
         try:
             v = parse_quantity(value, "length")
         except UnitError as exc:
@@ -70,6 +70,14 @@ def length_value(value, argument: str) -> float:
     if not (v > 0 and np.isfinite(v)):
         raise ValueError(f"{argument} must be a finite length > 0, got {value!r}")
     return v
+
+
+def _plain_number(text: str) -> bool:
+    try:
+        float(text)
+    except ValueError:
+        return False
+    return True
 
 
 @dataclass(frozen=True, eq=False)
