@@ -106,7 +106,7 @@ class Assessment:
                 "speeds_m_s": r.speeds.tolist() if r else [],
                 "pilot_peak_g": max(x.pilot_peak for x in r.runs) / G if r else None,
                 "runs_beyond_0_4g": sum(1 for x in r.runs if x.pilot_peak > r.limit) if r else None,
-                "timings_s": dict(self.timings), "notes": list(self.notes)}
+                "timings_s": dict(self.timings), "notes": list(self.notes) + list(r.notes if r else ())}
 
     def text(self) -> str:
         """Every part, readable.

@@ -247,6 +247,7 @@ class IRIResult:
         ax = new_axes(ax)
         edges = np.r_[self.start, self.end[-1:]]
         kwargs.setdefault("label", f"IRI per {self.segment_length:g} m")
+        kwargs.setdefault("baseline", None)
         art = ax.stairs(self.segments, edges, **kwargs)
         line = ax.axhline(self.overall, color="k", ls=":", lw=1.0, label=f"overall {self.overall:.2f} m/km")
         ax.set_xlabel("distance (m)")

@@ -151,8 +151,8 @@ class ISO8608Fit:
         for letter, mean in ISO8608_CLASSES.items():
             for bound in (2.0 * mean,) if letter != "H" else ():
                 ax.loglog(nn, bound * (nn / ISO8608_N0) ** -2, color="0.8", lw=0.5, zorder=0)
-            ax.text(nn[0], mean * (nn[0] / ISO8608_N0) ** -2, letter, fontsize="x-small", color="0.5",
-                    va="center", ha="right")
+            ax.text(nn[-1], mean * (nn[-1] / ISO8608_N0) ** -2, f" {letter}", fontsize="x-small",
+                    color="0.5", va="center", ha="left", clip_on=True)
         ax.set_xlabel("spatial frequency (cycle/m)")
         ax.set_ylabel("displacement PSD (m³)")
         ax.set_title(self.name, fontsize="medium")

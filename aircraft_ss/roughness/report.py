@@ -281,6 +281,7 @@ def write_runway_report(assessment, out, force: bool = False) -> Path:
                    f"1 g; limit +-0.4 g = {r.limit:.3f} m/s^2 (the cockpit criterion cited at "
                    "`aircraft_ss.nonlinear.PILOT_LIMIT`); ISO 2631-1 a_w and MTVV (m/s^2) at each seat. "
                    "Distances are the leading tyre's.", "",
+                   *[f"- note: {n}" for n in r.notes], "",
                    "![pilot-station map](response_map.png)", "",
                    *_md(tables["runs"], {"speed_m_s": ".1f", "pilot_peak_g": ".3f", "cg_peak_g": ".3f",
                                          "first_exceedance_m": ".1f"}),

@@ -419,34 +419,36 @@ class RunwayResponse:
         Returns
         -------
         control.ControlPlot
-            One axes: the constant-speed runs as rows; bins beyond the limit
-            outlined by a contour at 0.4 g and marked with a cross.
+            One axes: the constant-speed runs as rows, coloured by the
+            largest pilot-station acceleration in each distance bin: green
+            below 0.4 g, red beyond (the colour scale turns at 0.4 g, marked
+            on the colour bar).
         """
         from ..gear import G
         from ..plotting import control_plot, new_axes
 
         ax = new_axes(ax)
-        runs = self.taxi_runs or self.runs
+        runs = sorted(self.taxi_runs or self.runs, key=lambda r: r.speed)
         P = np.vstack([r.pilot_bins for r in runs]) / G
         v = np.array([r.speed for r in runs])
-        if v.size > 1:
+        if v.size > 1 and np.all(np.diff(v) > 0):
             dv = np.diff(v)
             vedges = np.r_[v[0] - dv[0] / 2, v[:-1] + dv / 2, v[-1] + dv[-1] / 2]
         else:
             vedges = np.array([v[0] - 1.0, v[0] + 1.0])
-        mesh = ax.pcolormesh(self.edges, vedges, np.ma.masked_invalid(P), cmap="viridis", shading="flat")
+        from matplotlib.colors import TwoSlopeNorm
+
+        lim = self.limit / G
+        top = max(float(np.nanmax(P)) if np.isfinite(P).any() else 0.0, 1.05 * lim)
+        mesh = ax.pcolormesh(self.edges, vedges, np.ma.masked_invalid(P), cmap="RdYlGn_r",
+                             norm=TwoSlopeNorm(vmin=0.0, vcenter=lim, vmax=top), shading="flat")
         cbar = ax.figure.colorbar(mesh, ax=ax)
-        cbar.set_label("pilot-station peak |a| (g)")
-        lines = []
-        kk, jj = np.nonzero(np.nan_to_num(P) > self.limit / G)
-        if kk.size:
-            centres = (self.edges[:-1] + self.edges[1:]) / 2
-            lines = ax.plot(centres[jj], v[kk], "x", color="r", ms=4, label="beyond 0.4 g")
-            ax.legend(loc="upper right", fontsize="small")
+        cbar.set_label("pilot-station peak |a| (g); red beyond 0.4 g")
+        cbar.ax.axhline(lim, color="k", lw=1.5)
         ax.set_xlabel("leading-tyre distance (m)")
         ax.set_ylabel("speed (m/s)")
         ax.set_title(f"pilot station, {self.plant} plant", fontsize="medium")
-        return control_plot([[mesh, *lines]], [[ax]], ax.figure)
+        return control_plot([[mesh]], [[ax]], ax.figure)
 
 
 def runway_response(profile, model=None, speeds=None, *, rotation_speed=None, count: int = 20,
