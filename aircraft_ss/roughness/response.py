@@ -443,7 +443,7 @@ class RunwayResponse:
         mesh = ax.pcolormesh(self.edges, vedges, np.ma.masked_invalid(P), cmap="RdYlGn_r",
                              norm=TwoSlopeNorm(vmin=0.0, vcenter=lim, vmax=top), shading="flat")
         cbar = ax.figure.colorbar(mesh, ax=ax)
-        cbar.set_label("pilot-station peak |a| (g); red beyond 0.4 g")
+        cbar.set_label("pilot-station peak |a|, red beyond 0.4 g (g)")
         cbar.ax.axhline(lim, color="k", lw=1.5)
         ax.set_xlabel("leading-tyre distance (m)")
         ax.set_ylabel("speed (m/s)")
@@ -462,7 +462,10 @@ def runway_response(profile, model=None, speeds=None, *, rotation_speed=None, co
     profile : Profile or MeasuredProfile
         The runway (m). A measured profile with gaps is run piece by piece
         (pieces of at least ``min_length``), the aircraft at rest at each
-        piece's start; nothing is filled in.
+        piece's start; nothing is filled in. Each piece is shifted by a
+        constant to start at zero height, so that the aircraft starts at rest
+        at its static equilibrium on the runway there (a profile's absolute
+        level is not met as a step).
     model : Model, optional
         Any model with gears, a fuselage and occupants; default the paper's.
     speeds : sequence of float, optional
@@ -541,6 +544,9 @@ def runway_response(profile, model=None, speeds=None, *, rotation_speed=None, co
         if len(pieces) > 1 or profile.gaps:
             notes.append(f"profile with gaps: {len(pieces)} piece(s) of at least {min_length:g} m run "
                          "separately, each from rest; gaps not filled")
+    # the aircraft starts at rest at its static equilibrium on the runway at each piece's first
+    # point: the piece is shifted to start at zero height (a measured level is not a step)
+    pieces = [p if p.height[0] == 0 else Profile(p.distance, p.height - p.height[0], p.name) for p in pieces]
     from ..excitation import runway_geometry
 
     wheelbase = runway_geometry(model).wheelbase

@@ -109,3 +109,10 @@ def test_bad_arguments(model, bump):
         runway_response(bump, model, speeds=[10.0, -1.0])
     with pytest.raises(ValueError, match="rotation_speed"):
         runway_response(bump, model, speeds=[10.0], takeoff_acceleration=2.0)
+
+
+def test_a_level_offset_is_not_a_step(model, bump):
+    raised = runway.Profile(bump.distance, bump.height + 0.3, "raised")
+    a = runway_response(bump, model, speeds=[20.0]).runs[0]
+    b = runway_response(raised, model, speeds=[20.0]).runs[0]
+    assert b.pilot_peak == pytest.approx(a.pilot_peak, rel=1e-9)
