@@ -186,7 +186,14 @@ def _linear_plant(model):
     names = response_outputs(model)
     sys = model.to_statespace()
     outs = [names["pilot"], names["cg"], *names["seats"].values()]
-    return sys[outs, list(runway_geometry(model).inputs)], names
+    sub = sys[outs, list(runway_geometry(model).inputs)]
+    return (sub.A, sub.B, sub.C, sub.D), names      # matrices: they pickle for a process pool
+
+
+def _plant(mats):
+    import control
+
+    return control.ss(*mats)
 
 
 def _linear_taxi(model, sub, names, profile, speed, x0, edges, limit):
@@ -194,7 +201,7 @@ def _linear_taxi(model, sub, names, profile, speed, x0, edges, limit):
     from ..fastresponse import modal_forced_response
 
     t, U = taxi_inputs(model, profile, speed, extend=True)
-    Y = np.asarray(modal_forced_response(sub, t, U).outputs)
+    Y = np.asarray(modal_forced_response(_plant(sub), t, U).outputs)
     seats = {o: Y[2 + i] for i, o in enumerate(names["seats"])}
     s = profile.distance[0] - x0 + speed * t
     return _summary("taxi", speed, f"taxi at {speed:g} m/s", t, s, Y[0], Y[1], seats, edges, limit)
@@ -215,13 +222,13 @@ def _linear_takeoff(model, sub, names, profile, vr, accel, x0, edges, limit):
 
     geometry = runway_geometry(model)
     T = vr / accel
-    t = _takeoff_grid(T, profile.spacing, vr, sub.A)
+    t = _takeoff_grid(T, profile.spacing, vr, sub[0])
     t = np.arange(t.size) * (T / (t.size - 1))
     s_lead = accel * t ** 2 / 2
     weights = geometry.track_weights(1)[:, 0]
     U = np.array([w * profile.height_at(profile.distance[0] + s_lead - d)
                   for w, d in zip(weights, geometry.offsets)])
-    Y = np.asarray(modal_forced_response(sub, t, U).outputs)
+    Y = np.asarray(modal_forced_response(_plant(sub), t, U).outputs)
     seats = {o: Y[2 + i] for i, o in enumerate(names["seats"])}
     s = profile.distance[0] - x0 + s_lead
     return _summary("take-off", vr, f"take-off 0 to {vr:g} m/s at {accel:g} m/s^2 (no lift)", t, s,
