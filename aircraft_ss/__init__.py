@@ -10,7 +10,8 @@ The package is built in floors, each importing only from the floors before it:
 :mod:`~aircraft_ss.algorithms` -> :mod:`~aircraft_ss.model` ->
 :mod:`~aircraft_ss.excitation` -> :mod:`~aircraft_ss.analysis` ->
 :mod:`~aircraft_ss.comfort` -> :mod:`~aircraft_ss.active` ->
-:mod:`~aircraft_ss.nonlinear` -> :mod:`~aircraft_ss.reporting`.
+:mod:`~aircraft_ss.nonlinear` -> :mod:`~aircraft_ss.roughness` ->
+:mod:`~aircraft_ss.reporting`.
 This module is a curated facade over them; nothing is imported until a name
 is first used, so ``import aircraft_ss`` is cheap and has no side effects.
 """
@@ -18,8 +19,8 @@ is first used, so ``import aircraft_ss`` is cheap and has no side effects.
 from ._deprecation import lazy_module
 from ._version import __version__ as __version__
 
-_FLOORS = ("algorithms", "model", "excitation", "analysis", "comfort", "active", "nonlinear", "reporting",
-           "plotting", "results")
+_FLOORS = ("algorithms", "model", "excitation", "analysis", "comfort", "active", "nonlinear", "roughness",
+           "reporting", "plotting", "results")
 
 _EXPORTS = {
     # the floors, as submodules

@@ -58,10 +58,10 @@ def best(fun, repeats):
 
 
 def _warm(_):
-    from aircraft_ss import runway
-    from aircraft_ss.nonlinear import GroundPlant, taxi
+    from aircraft_ss.excitation import profiles as runway
+    from aircraft_ss.nonlinear import GroundPlant, taxi_run
 
-    taxi(GroundPlant(paper_model()), runway.step(0.0, 0.0, total_length=5.0), 10.0, duration=0.05)
+    taxi_run(GroundPlant(paper_model()), runway.step(0.0, 0.0, total_length=5.0), 10.0, duration=0.05)
     return 0
 
 

@@ -13,6 +13,10 @@ _EXPORTS = {
     'ReportError': '.report',
     'MANIFEST': '.report',
     'comfort_summary_markdown': '.report',
+    'write_runway_report': '.runway',
+    'RunwayReportError': '.runway',
+    'RUNWAY_MANIFEST': '.runway',
+    'write_profile_csv': '.runway',
 }
 
 __all__ = list(_EXPORTS)

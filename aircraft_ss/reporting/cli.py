@@ -294,7 +294,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_report)
 
     add_comfort_parser(sub)
-    from ..roughness.report import add_runway_parser
+    from .runway import add_runway_parser
 
     add_runway_parser(sub)
     return parser

@@ -10,11 +10,11 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass, field
 
-from ..runway import Profile
-from .iri import IRIResult, iri
+from ..excitation.profiles import Profile
+from .goldencar import IRIResult, iri
 from .iso8608fit import ISO8608Fit, classify
 from .response import RunwayResponse, runway_response
-from .straightedge import StraightedgeResult, straightedge
+from .rollingstraightedge import StraightedgeResult, straightedge
 
 __all__ = ["Assessment", "assess"]
 
@@ -90,7 +90,7 @@ class Assessment:
             ``plant``, ``speeds_m_s``, ``pilot_peak_g``, ``runs_beyond_0_4g``,
             ``timings_s``, ``notes``.
         """
-        from ..gear import G
+        from ..model.gearlaws import G
 
         p = self.profile
         se, r, fit = self.straightedge, self.response, self.fit
@@ -167,7 +167,7 @@ def assess(profile, model=None, speeds=None, *, rotation_speed=None, count: int 
     Parameters
     ----------
     profile : Profile or MeasuredProfile
-        The runway (m): a :class:`~aircraft_ss.runway.Profile` or a file read by
+        The runway (m): a :class:`~aircraft_ss.excitation.profiles.Profile` or a file read by
         :func:`~aircraft_ss.roughness.profiles.read_profile`.
     model : Model, optional
         Any model with gears, a fuselage and occupants; default the paper's.
@@ -181,7 +181,7 @@ def assess(profile, model=None, speeds=None, *, rotation_speed=None, count: int 
         Acceleration of a take-off run (m/s^2); default none.
     straightedge_length, straightedge_limit : float or str, optional
         Straightedge length and deviation limit (m, or ``"12 ft"``, ``"0.25 in"``);
-        no FAA default could be confirmed (:mod:`~aircraft_ss.roughness.straightedge`),
+        no FAA default could be confirmed (:mod:`~aircraft_ss.roughness.rollingstraightedge`),
         so without a length there is no straightedge part.
     segment : float, optional
         IRI segment length (m); default 100.
@@ -204,7 +204,7 @@ def assess(profile, model=None, speeds=None, *, rotation_speed=None, count: int 
 
     Examples
     --------
-    >>> from aircraft_ss import runway
+    >>> from aircraft_ss.excitation import profiles as runway
     >>> p = runway.iso8608("C", 400.0, seed=2, spacing=0.05)
     >>> a = assess(p, speeds=[20.0], straightedge_length="12 ft", straightedge_limit="0.25 in")
     >>> s = a.summary()

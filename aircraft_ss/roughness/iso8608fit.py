@@ -3,10 +3,10 @@
 ISO 8608 describes a road or runway by its one-sided displacement PSD
 ``G_d(n) = G_d(n0) (n / n0)^-w`` with ``n0 = 0.1`` cycle/m and waviness
 ``w = 2`` for the classes, whose class means are ``G_d(n0) = 16e-6 * 4^k``
-m^3 for classes A..H (:data:`aircraft_ss.runway.ISO8608_CLASSES`); the class
+m^3 for classes A..H (:data:`aircraft_ss.excitation.profiles.ISO8608_CLASSES`); the class
 limits lie at half and twice the class mean (a factor 4 between classes,
 geometric mean between neighbours). The classification band is the ISO 8608
-band :data:`aircraft_ss.runway.ISO8608_BAND` (0.011-2.83 cycle/m), cut to what
+band :data:`aircraft_ss.excitation.profiles.ISO8608_BAND` (0.011-2.83 cycle/m), cut to what
 the profile resolves.
 
 Method here (stated, so that it can be rerun): the PSD by Welch's method
@@ -26,7 +26,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..runway import ISO8608_BAND, ISO8608_CLASSES, ISO8608_N0, Profile
+from ..excitation.profiles import ISO8608_BAND, ISO8608_CLASSES, ISO8608_N0, Profile
 
 __all__ = ["ISO8608Fit", "classify", "iso8608_class"]
 
@@ -190,7 +190,7 @@ def classify(profile, band=ISO8608_BAND, nperseg=None, track=0) -> ISO8608Fit:
 
     Examples
     --------
-    >>> from aircraft_ss import runway
+    >>> from aircraft_ss.excitation import profiles as runway
     >>> fit = classify(runway.iso8608("C", 3000.0, seed=4, spacing=0.05))
     >>> print(fit.roughness_class, f"{fit.level / 256e-6:.2f}", f"{fit.waviness:.2f}")
     C 1.01 1.99

@@ -7,7 +7,7 @@ more longitudinal tracks. :func:`read_profile` reads such a file into a
 
 * columns by name from a header row (``distance``, ``elevation``, ...; a unit
   in brackets, ``"distance (ft)"``, is read too) or by number (``columns=``);
-* lengths in any length unit of :mod:`aircraft_ss.units` (m, cm, mm, km, ft,
+* lengths in any length unit of :mod:`aircraft_ss.model.units` (m, cm, mm, km, ft,
   in, mi), converted to m;
 * uneven spacing resampled onto a uniform grid by **linear interpolation
   between the two measured neighbours** of each grid point (no smoothing, no
@@ -32,11 +32,11 @@ from pathlib import Path
 import numpy as np
 
 from .._checks import positive
-from ..runway import Profile, iso8608, one_minus_cosine, ramp
-from ..units import UnitError, parse_quantity
+from ..excitation.profiles import Profile, iso8608, one_minus_cosine, ramp
+from ..model.units import UnitError, parse_quantity
 
 __all__ = ["Gap", "MeasuredProfile", "ProfileError", "read_profile", "length_unit",
-           "synthetic_runway", "write_profile_csv", "DISTANCE_NAMES", "ELEVATION_NAMES"]
+           "synthetic_runway", "DISTANCE_NAMES", "ELEVATION_NAMES"]
 
 #: Header names taken as the distance column when none is named (case ignored).
 DISTANCE_NAMES = ("distance", "station", "chainage", "dist", "x")
@@ -53,7 +53,7 @@ class ProfileError(ValueError):
 
 
 def length_unit(unit: str, argument: str = "unit") -> float:
-    """Metres per unit of a length unit of :mod:`aircraft_ss.units`.
+    """Metres per unit of a length unit of :mod:`aircraft_ss.model.units`.
 
     Parameters
     ----------
@@ -178,7 +178,7 @@ class MeasuredProfile:
         return int(track)
 
     def pieces(self, track=0, min_length: float = 0.0) -> list[Profile]:
-        """The contiguous measured pieces of one track, as :class:`~aircraft_ss.runway.Profile`.
+        """The contiguous measured pieces of one track, as :class:`~aircraft_ss.excitation.profiles.Profile`.
 
         Parameters
         ----------
@@ -611,7 +611,7 @@ def synthetic_runway(length: float = 3000.0, spacing: float = 0.025, seed: int =
     Returns
     -------
     Profile
-        The random profile (:func:`aircraft_ss.runway.iso8608`) plus a 20 mm
+        The random profile (:func:`aircraft_ss.excitation.profiles.iso8608`) plus a 20 mm
         1-cosine bump 8 m long at 30 % of the length, a 15 mm 1-cosine dip
         20 m long at 55 %, and a 10 mm ramp up over 2 m at 80 %.
 
@@ -631,38 +631,3 @@ def synthetic_runway(length: float = 3000.0, spacing: float = 0.025, seed: int =
     h += np.interp(x, up.distance, up.height)
     return Profile(x, h, f"synthetic {length / 1e3:g} km runway (ISO 8608 class {roughness_class} "
                          "+ bump, dip, ramp)")
-
-
-def write_profile_csv(profile: Profile, path, unit: str = "m", overwrite: bool = False):
-    """Write a profile as a two-column CSV (``distance (unit)``, ``elevation (unit)``), safely.
-
-    Parameters
-    ----------
-    profile : Profile
-        The profile (m).
-    path : str or pathlib.Path
-        Target file; written by :func:`aircraft_ss._safe_io.write_file`.
-    unit : str, optional
-        Length unit of both columns; default m.
-    overwrite : bool, optional
-        Replace an existing regular file; default False.
-
-    Returns
-    -------
-    pathlib.Path
-
-    Examples
-    --------
-    >>> import tempfile, pathlib
-    >>> from aircraft_ss import runway
-    >>> d = pathlib.Path(tempfile.mkdtemp())
-    >>> path = write_profile_csv(runway.step(0.01, 1.0, 2.0, spacing=0.5), d / "p.csv", unit="mm")
-    >>> print(path.read_text().splitlines()[:3])
-    ['distance (mm),elevation (mm)', '0,0', '500,0']
-    """
-    from .._safe_io import write_file
-
-    f = length_unit(unit)
-    rows = [f"distance ({unit}),elevation ({unit})"]
-    rows += [f"{d / f:.10g},{h / f:.10g}" for d, h in zip(profile.distance, profile.height)]
-    return write_file(path, "\n".join(rows) + "\n", overwrite=overwrite)

@@ -2,7 +2,7 @@
 
 For each run the vertical accelerations at the **pilot station** (the
 fuselage point under the first occupant's seat, the ``floor`` output of
-:func:`aircraft_ss.statespace.floor_outputs`, as
+:func:`aircraft_ss.model.naming.floor_outputs`, as
 :attr:`aircraft_ss.nonlinear.GroundRun.pilot_acceleration`) and at the **CG**
 (the fuselage bounce DOF of the model's topology), both about 1 g, their
 peaks against the +-0.4 g cockpit criterion
@@ -12,10 +12,10 @@ and where along the runway each exceedance happens, as the distance of the
 leading tyre from the profile's first point.
 
 Plants: the linear plant by default (:func:`aircraft_ss.excitation.taxi_inputs`
-and :func:`aircraft_ss.fastresponse.modal_forced_response` on the
+and :func:`aircraft_ss.algorithms.fastresponse.modal_forced_response` on the
 sub-plant of these outputs: the same inputs, grid and integration as
 :func:`aircraft_ss.excitation.taxi`), or the nonlinear gear on request
-(:func:`aircraft_ss.nonlinear.taxi` and :func:`aircraft_ss.nonlinear.takeoff`:
+(:func:`aircraft_ss.nonlinear.taxi_run` and :func:`aircraft_ss.nonlinear.takeoff_run`:
 tyre lift-off, strut stops; lift ``W (V / V_lo)^2`` on the take-off).
 The linear take-off has no lift (the linear plant has no lift input).
 Every name comes from the model's roles, so any model file with gears, a
@@ -30,7 +30,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .._checks import positive
-from ..runway import Profile
+from ..excitation.profiles import Profile
 
 __all__ = ["RunResponse", "RunwayResponse", "runway_response", "default_speeds", "response_outputs"]
 
@@ -88,9 +88,9 @@ def response_outputs(model) -> dict:
     >>> response_outputs(paper_model())
     {'pilot': 'floor_ddot', 'cg': 'y_f_ddot', 'seats': {'pilot': 'y_s_ddot'}}
     """
-    from ..description import ModelError
-    from ..ridecomfort import occupant_outputs
-    from ..statespace import floor_outputs
+    from ..comfort.randomrunway import occupant_outputs
+    from ..exceptions import ModelError
+    from ..model.naming import floor_outputs
 
     topo = model.topology
     if not topo.gears:
@@ -162,7 +162,7 @@ def _exceedances(s, a, limit):
 
 
 def _summary(kind, speed, label, t, s, pilot, cg, seats, edges, limit):
-    from ..comfort import evaluate
+    from ..comfort.iso2631 import evaluate
 
     a_w, mtvv = {}, {}
     for name, a in seats.items():
@@ -181,7 +181,7 @@ def _summary(kind, speed, label, t, s, pilot, cg, seats, edges, limit):
 
 
 def _linear_plant(model):
-    from ..excitation import runway_geometry
+    from ..excitation.inputs import runway_geometry
 
     names = response_outputs(model)
     sys = model.to_statespace()
@@ -197,8 +197,8 @@ def _plant(mats):
 
 
 def _linear_taxi(model, sub, names, profile, speed, x0, edges, limit):
-    from ..excitation import taxi_inputs
-    from ..fastresponse import modal_forced_response
+    from ..algorithms.fastresponse import modal_forced_response
+    from ..excitation.inputs import taxi_inputs
 
     t, U = taxi_inputs(model, profile, speed, extend=True)
     Y = np.asarray(modal_forced_response(_plant(sub), t, U).outputs)
@@ -217,8 +217,8 @@ def _takeoff_grid(duration, spacing, top_speed, A):
 
 
 def _linear_takeoff(model, sub, names, profile, vr, accel, x0, edges, limit):
-    from ..excitation import runway_geometry
-    from ..fastresponse import modal_forced_response
+    from ..algorithms.fastresponse import modal_forced_response
+    from ..excitation.inputs import runway_geometry
 
     geometry = runway_geometry(model)
     T = vr / accel
@@ -244,9 +244,9 @@ def _nonlinear_accelerations(plant, run, R, RD, lift=None):
 
 
 def _nonlinear_taxi(plant, profile, speed, dt, x0, edges, limit, method):
-    from ..nonlinear import runway_inputs, taxi
+    from ..nonlinear.scenarios import runway_inputs, taxi_run
 
-    run = taxi(plant, profile, speed, dt=dt, method=method)
+    run = taxi_run(plant, profile, speed, dt=dt, method=method)
     R, RD = runway_inputs(plant, profile, speed * run.time, speed)
     cg, seats = _nonlinear_accelerations(plant, run, R, RD)
     s = profile.distance[0] - x0 + speed * run.time
@@ -255,9 +255,9 @@ def _nonlinear_taxi(plant, profile, speed, dt, x0, edges, limit, method):
 
 
 def _nonlinear_takeoff(plant, profile, vr, accel, dt, x0, edges, limit, method):
-    from ..nonlinear import runway_inputs, takeoff
+    from ..nonlinear.scenarios import runway_inputs, takeoff_run
 
-    run = takeoff(plant, profile, vr, accel, dt=dt, method=method)
+    run = takeoff_run(plant, profile, vr, accel, dt=dt, method=method)
     V = accel * run.time
     R, RD = runway_inputs(plant, profile, accel * run.time ** 2 / 2, V)
     cg, seats = _nonlinear_accelerations(plant, run, R, RD, lift=(V / vr) ** 2)
@@ -333,7 +333,7 @@ class RunwayResponse:
             ``within_limit``, ``exceedances``, ``first_exceedance_m`` and
             ``a_w_<occupant>``, ``mtvv_<occupant>`` (m/s^2).
         """
-        from ..gear import G
+        from ..model.gearlaws import G
 
         rows = []
         for r in self.runs:
@@ -355,7 +355,7 @@ class RunwayResponse:
         list of dict
             ``run``, ``start_m``, ``end_m`` (leading-tyre distance, m), ``peak_g``.
         """
-        from ..gear import G
+        from ..model.gearlaws import G
 
         return [{"run": r.label, "start_m": a, "end_m": b, "peak_g": p / G}
                 for r in self.runs for a, b, p in r.exceedances]
@@ -374,7 +374,7 @@ class RunwayResponse:
             ``start_m``, ``end_m``, ``pilot_peak_g``, ``speed_m_s`` (of that
             peak), ``cg_peak_g``, ``beyond_limit``, largest first.
         """
-        from ..gear import G
+        from ..model.gearlaws import G
 
         runs = self.taxi_runs or self.runs
         P = np.vstack([r.pilot_bins for r in runs])
@@ -396,7 +396,7 @@ class RunwayResponse:
         -------
         str
         """
-        from ..gear import G
+        from ..model.gearlaws import G
 
         head = f"{'run':<58}{'pilot g':>9}{'CG g':>8}{'>0.4 g':>8}"
         for o in self.occupants:
@@ -431,7 +431,7 @@ class RunwayResponse:
             below 0.4 g, red beyond (the colour scale turns at 0.4 g, marked
             on the colour bar).
         """
-        from ..gear import G
+        from ..model.gearlaws import G
         from ..plotting import control_plot, new_axes
 
         ax = new_axes(ax)
@@ -516,14 +516,14 @@ def runway_response(profile, model=None, speeds=None, *, rotation_speed=None, co
 
     Examples
     --------
-    >>> from aircraft_ss import runway
+    >>> from aircraft_ss.excitation import profiles as runway
     >>> bump = runway.one_minus_cosine(0.03, 6.0, 20.0, total_length=60.0)
     >>> r = runway_response(bump, speeds=[10.0, 30.0])
     >>> print([f"{x['pilot_peak_g']:.2f}" for x in r.table()])
     ['0.24', '2.00']
     """
-    from ..model import paper_model
-    from ..nonlinear import PILOT_LIMIT
+    from ..model.shipped import paper_model
+    from ..nonlinear.groundrun import PILOT_LIMIT
 
     model = paper_model() if model is None else model
     if speeds is None:
@@ -554,7 +554,7 @@ def runway_response(profile, model=None, speeds=None, *, rotation_speed=None, co
     # the aircraft starts at rest at its static equilibrium on the runway at each piece's first
     # point: the piece is shifted to start at zero height (a measured level is not a step)
     pieces = [p if p.height[0] == 0 else Profile(p.distance, p.height - p.height[0], p.name) for p in pieces]
-    from ..excitation import runway_geometry
+    from ..excitation.inputs import runway_geometry
 
     wheelbase = runway_geometry(model).wheelbase
     names = response_outputs(model)
@@ -565,7 +565,7 @@ def runway_response(profile, model=None, speeds=None, *, rotation_speed=None, co
 
     tasks = []
     if nonlinear:
-        from ..nonlinear import GroundPlant
+        from ..nonlinear.plant import GroundPlant
 
         plant = GroundPlant(model)
         fn = _nonlinear_taxi

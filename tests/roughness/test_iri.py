@@ -5,8 +5,8 @@ import numpy as np
 import pytest
 import scipy.integrate
 
-from aircraft_ss import runway
-from aircraft_ss.roughness.iri import (
+from aircraft_ss.excitation import profiles as runway
+from aircraft_ss.roughness.goldencar import (
     IRI_BASE,
     IRI_C,
     IRI_INITIAL_LENGTH,

@@ -3,7 +3,8 @@
 import numpy as np
 import pytest
 
-from aircraft_ss.roughness import ProfileError, read_profile, synthetic_runway, write_profile_csv
+from aircraft_ss.reporting.runway import write_profile_csv
+from aircraft_ss.roughness import ProfileError, read_profile, synthetic_runway
 
 
 def uneven_file(tmp_path):

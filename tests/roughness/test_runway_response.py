@@ -6,7 +6,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from aircraft_ss import comfort, excitation, load_model, nonlinear, runway
+from aircraft_ss import comfort, excitation, load_model, nonlinear
+from aircraft_ss.excitation import profiles as runway
 from aircraft_ss.roughness import runway_response
 from aircraft_ss.roughness.response import response_outputs
 
@@ -47,7 +48,7 @@ def test_exceedances_are_where_the_bump_is(model, bump):
 
 def test_nonlinear_runs_are_the_nonlinear_taxi_runs(model, bump):
     r = runway_response(bump, model, speeds=[20.0], nonlinear=True)
-    ref = nonlinear.taxi(nonlinear.GroundPlant(model), bump, 20.0)
+    ref = nonlinear.taxi_run(nonlinear.GroundPlant(model), bump, 20.0)
     assert r.runs[0].pilot_peak == pytest.approx(ref.pilot_peak, rel=1e-12)
     assert r.runs[0].a_w["pilot"] == pytest.approx(ref.comfort.a_w, rel=1e-9)
 

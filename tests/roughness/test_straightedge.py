@@ -3,9 +3,9 @@
 import numpy as np
 import pytest
 
-from aircraft_ss import runway
+from aircraft_ss.excitation import profiles as runway
 from aircraft_ss.roughness import read_profile, straightedge
-from aircraft_ss.roughness.straightedge import length_value
+from aircraft_ss.roughness.rollingstraightedge import length_value
 
 
 def brute_force(x, h, n):

@@ -37,7 +37,7 @@ import scipy.linalg
 import scipy.signal
 
 from .._checks import positive
-from ..runway import Profile
+from ..excitation.profiles import Profile
 
 __all__ = ["IRI_K1", "IRI_K2", "IRI_C", "IRI_MU", "IRI_SPEED", "IRI_BASE", "IRI_INITIAL_LENGTH",
            "M_PER_KM_TO_IN_PER_MI", "golden_car", "rectified_slope", "iri", "IRIResult"]
@@ -285,7 +285,7 @@ def iri(profile, segment: float = 100.0, track=0) -> IRIResult:
 
     Examples
     --------
-    >>> from aircraft_ss import runway
+    >>> from aircraft_ss.excitation import profiles as runway
     >>> wave = runway.sine(0.005, 5.0, 500.0, spacing=0.025)
     >>> r = iri(wave)
     >>> print(f"{r.overall:.2f} m/km, {r.segments.size} segments")

@@ -1,12 +1,14 @@
 """The runway report: ``aircraft-ss runway PROFILE.csv --out DIR`` and :func:`write_runway_report`.
 
+The assessment itself is :func:`aircraft_ss.roughness.assess`; this module writes it.
+
 Writes ``index.md`` (the summary, the tables in Markdown, the figures), PNG
 figures (profile with IRI per segment, ISO 8608 fit, straightedge map, the
 distance-by-speed map of the pilot-station acceleration with the 0.4 g
 exceedances marked), every table as CSV and all of them in one JSON file.
 
-Safety, as the main report (:mod:`aircraft_ss.report`): every file goes
-through :mod:`aircraft_ss._safe_io` (temporary name and rename, never through
+Safety, as the main report (:mod:`aircraft_ss.reporting.report`): every file goes
+through :mod:`aircraft_ss.reporting._safe_io` (temporary name and rename, never through
 a symlink); a manifest (``.aircraft_ss_runway.json``) records what the report
 wrote, and is written (``"complete": false``) before any other file; a
 directory that is not empty and holds no such manifest is refused unless
@@ -25,10 +27,10 @@ from pathlib import Path
 
 import numpy as np
 
-from .._safe_io import DirectoryHandle, UnsafeWriteError, check_directory
+from ._safe_io import DirectoryHandle, UnsafeWriteError, check_directory, write_file
 
 __all__ = ["RUNWAY_MANIFEST", "RunwayReportError", "write_runway_report", "runway_report_files",
-           "add_runway_parser", "cmd_runway"]
+           "write_profile_csv", "add_runway_parser", "cmd_runway"]
 
 RUNWAY_MANIFEST = ".aircraft_ss_runway.json"
 
@@ -153,7 +155,7 @@ class _Writer:
         return set()
 
     def manifest(self, complete: bool):
-        from .. import __version__
+        from .._version import __version__
 
         text = json.dumps({"generator": f"aircraft_ss {__version__} runway report", "complete": complete,
                            "files": self.files}, indent=1)
@@ -205,7 +207,7 @@ def write_runway_report(assessment, out, force: bool = False) -> Path:
     Examples
     --------
     >>> import tempfile, pathlib
-    >>> from aircraft_ss import runway
+    >>> from aircraft_ss.excitation import profiles as runway
     >>> from aircraft_ss.roughness import assess
     >>> a = assess(runway.iso8608("C", 200.0, seed=1), response=False)
     >>> index = write_runway_report(a, pathlib.Path(tempfile.mkdtemp()) / "rw")
@@ -214,7 +216,7 @@ def write_runway_report(assessment, out, force: bool = False) -> Path:
     """
     import matplotlib.pyplot as plt
 
-    from ..gear import G
+    from ..model.gearlaws import G
 
     out = Path(out)
     planned = runway_report_files(assessment)
@@ -302,6 +304,41 @@ def write_runway_report(assessment, out, force: bool = False) -> Path:
     return out / "index.md"
 
 
+def write_profile_csv(profile, path, unit: str = "m", overwrite: bool = False):
+    """Write a profile as a two-column CSV (``distance (unit)``, ``elevation (unit)``), safely.
+
+    Parameters
+    ----------
+    profile : Profile
+        The profile (m).
+    path : str or pathlib.Path
+        Target file; written by :func:`aircraft_ss.reporting._safe_io.write_file`.
+    unit : str, optional
+        Length unit of both columns; default m.
+    overwrite : bool, optional
+        Replace an existing regular file; default False.
+
+    Returns
+    -------
+    pathlib.Path
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> from aircraft_ss.excitation import profiles as runway
+    >>> d = pathlib.Path(tempfile.mkdtemp())
+    >>> path = write_profile_csv(runway.step(0.01, 1.0, 2.0, spacing=0.5), d / "p.csv", unit="mm")
+    >>> print(path.read_text().splitlines()[:3])
+    ['distance (mm),elevation (mm)', '0,0', '500,0']
+    """
+    from ..roughness.profiles import length_unit
+
+    f = length_unit(unit)
+    rows = [f"distance ({unit}),elevation ({unit})"]
+    rows += [f"{d / f:.10g},{h / f:.10g}" for d, h in zip(profile.distance, profile.height)]
+    return write_file(path, "\n".join(rows) + "\n", overwrite=overwrite)
+
+
 # ---------------------------------------------------------------------------
 # command line
 
@@ -331,9 +368,9 @@ def cmd_runway(args) -> int:
     """
     import sys
 
-    from ..model import load_model, paper_model
-    from .assessment import assess
-    from .profiles import read_profile, synthetic_runway
+    from ..model.shipped import load_model, paper_model
+    from ..roughness.assessment import assess
+    from ..roughness.profiles import read_profile, synthetic_runway
 
     if args.synthetic == (args.profile is not None):
         raise ValueError("give a PROFILE file or --synthetic (not both)")

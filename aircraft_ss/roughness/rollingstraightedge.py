@@ -29,8 +29,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..runway import Profile
-from ..units import UnitError, parse_quantity
+from ..excitation.profiles import Profile
+from ..model.units import UnitError, parse_quantity
 
 __all__ = ["StraightedgeResult", "straightedge", "length_value"]
 
@@ -42,7 +42,7 @@ def length_value(value, argument: str) -> float:
     ----------
     value : float or str
         The length (m; a string holding only a number is in m too), or
-        ``"<number> <unit>"`` with a length unit of :mod:`aircraft_ss.units`.
+        ``"<number> <unit>"`` with a length unit of :mod:`aircraft_ss.model.units`.
     argument : str
         Argument name for the message.
 
@@ -219,7 +219,7 @@ def straightedge(profile, length, limit=None, track=0) -> StraightedgeResult:
 
     Examples
     --------
-    >>> from aircraft_ss import runway
+    >>> from aircraft_ss.excitation import profiles as runway
     >>> dip = runway.one_minus_cosine(-0.01, 2.0, 10.0, total_length=30.0, spacing=0.025)
     >>> r = straightedge(dip, "12 ft", limit="0.25 in")
     >>> print(f"{r.max_deviation * 1e3:.2f} mm, {len(r.exceedances())} stretch")

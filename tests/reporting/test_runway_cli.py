@@ -5,8 +5,8 @@ import json
 import numpy as np
 import pytest
 
-from aircraft_ss.cli import main
-from aircraft_ss.roughness.report import RUNWAY_MANIFEST
+from aircraft_ss.reporting.cli import main
+from aircraft_ss.reporting.runway import RUNWAY_MANIFEST
 
 SECTIONS = ("## Profile and IRI per segment", "## ISO 8608 classification", "## Straightedge",
             "## The aircraft's response", "### Worst sections", "### Pilot-station exceedances of 0.4 g",
