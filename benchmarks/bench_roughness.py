@@ -20,7 +20,9 @@ dip and a ramp) and the paper model:
 Printed: best wall time of ``--repeats`` (the nonlinear case once), its
 ratio to the target (below 1 meets it), the CPU time of this process for the
 serial cases (on a loaded machine the wall time is several times the CPU
-time), and the simulated time of the runs. The load average is printed too.
+time), the CPU time of the pool's workers (over all pooled cases, so an
+upper bound of each), and the simulated time of the runs. The load average is
+printed too.
 The machine's load changes the absolute times; say "measured under load"
 when quoting them. BLAS is limited to one thread per process (set before
 numpy is imported): on a shared, loaded machine BLAS threads contend and the
@@ -99,8 +101,10 @@ def main():
     t_lin, lin = best(lambda: runway_response(profile, model, speeds), args.repeats)
     row(f"linear response, {args.speeds} speeds, serial", t_lin, 5.0 * args.speeds / 20,
         extra=f"peak {max(x.pilot_peak for x in lin.runs) / 9.80665:.2f} g", cpu=CPU[id(lin)])
+    before = os.times()
     with ProcessPoolExecutor(args.workers) as pool:
         list(pool.map(_warm, range(args.workers)))
+        warm = os.times()
         t_pool, pooled = best(lambda: runway_response(profile, model, speeds, executor=pool), args.repeats)
         same = [x.pilot_peak for x in pooled.runs] == [x.pilot_peak for x in lin.runs]
         row(f"linear response, {args.speeds} speeds, {args.workers} workers", t_pool, 5.0 * args.speeds / 20,
@@ -113,6 +117,11 @@ def main():
             row(f"nonlinear response, {args.speeds} speeds, {args.workers} workers", t_non,
                 60.0 * args.speeds / 20, extra=f"peak {max(x.pilot_peak for x in non.runs) / 9.80665:.2f} g, "
                                                f"{1e3 * t_non / simulated:.1f} ms per simulated s")
+    after = os.times()
+    workers_cpu = (after.children_user + after.children_system) - (before.children_user + before.children_system)
+    print(f"CPU time of the {args.workers} workers over all pooled cases (warm-up included): {workers_cpu:.1f} s "
+          f"({workers_cpu / args.workers:.1f} s per worker; started {warm.elapsed - before.elapsed:.1f} s "
+          "before the clock)")
 
 
 if __name__ == "__main__":
