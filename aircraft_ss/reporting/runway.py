@@ -396,7 +396,7 @@ def cmd_runway(args) -> int:
                    takeoff_acceleration=args.takeoff_acceleration,
                    straightedge_length=args.straightedge_length, straightedge_limit=args.straightedge_limit,
                    segment=args.segment, nonlinear=args.nonlinear, executor=executor,
-                   response=not args.no_response, track=args.track)
+                   response=not args.no_response, track=args.track, tracks=args.tracks)
     finally:
         if executor is not None:
             executor.shutdown()
@@ -456,6 +456,8 @@ def add_runway_parser(subparsers):
     p.add_argument("--detrend", choices=("mean", "linear"), help="remove the mean or a line")
     p.add_argument("--offsets", help="lateral offset of each track (m, left positive), comma separated")
     p.add_argument("--track", type=int, default=0, help="track assessed (0-based, default 0)")
+    p.add_argument("--tracks", type=int, choices=(1, 2), default=1,
+                   help="tracks under the aircraft: 1, or 2 (left and right by --offsets)")
     p.add_argument("--segment", type=float, default=100.0, help="IRI segment length (m, default 100)")
     p.add_argument("--straightedge-length", help="straightedge length, e.g. '12 ft' or 3.66 (m)")
     p.add_argument("--straightedge-limit", help="straightedge deviation limit, e.g. '0.25 in' or 0.006 (m)")

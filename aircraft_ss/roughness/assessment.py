@@ -161,7 +161,7 @@ class Assessment:
 def assess(profile, model=None, speeds=None, *, rotation_speed=None, count: int = 20,
            takeoff_acceleration=None, straightedge_length=None, straightedge_limit=None,
            segment: float = 100.0, nonlinear: bool = False, executor=None, response: bool = True,
-           bin_length: float = 10.0, track=0, dt: float = 1e-3) -> Assessment:
+           bin_length: float = 10.0, track=0, dt: float = 1e-3, tracks: int = 1) -> Assessment:
     """Assess a runway profile: IRI, ISO 8608 class, straightedge and the aircraft's response.
 
     Parameters
@@ -197,6 +197,9 @@ def assess(profile, model=None, speeds=None, *, rotation_speed=None, count: int 
         Track of a measured profile.
     dt : float, optional
         Step of the nonlinear runs (s).
+    tracks : {1, 2}, optional
+        Tracks under the aircraft (:func:`~aircraft_ss.roughness.response.runway_response`);
+        the profile measures are of ``track``.
 
     Returns
     -------
@@ -234,7 +237,8 @@ def assess(profile, model=None, speeds=None, *, rotation_speed=None, count: int 
         t0 = time.perf_counter()
         resp = runway_response(profile, model, speeds, rotation_speed=rotation_speed, count=count,
                                takeoff_acceleration=takeoff_acceleration, nonlinear=nonlinear,
-                               executor=executor, bin_length=bin_length, track=track, dt=dt)
+                               executor=executor, bin_length=bin_length, track=track, dt=dt,
+                               tracks=tracks)
         timings["response"] = time.perf_counter() - t0
     notes.append("no Boeing Bump Index: its allowable curve was not found in a citable public source")
     return Assessment(profile, track, r_iri, fit, se, resp, timings, tuple(notes))

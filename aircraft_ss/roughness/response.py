@@ -196,14 +196,20 @@ def _plant(mats):
     return control.ss(*mats)
 
 
+def _lead(piece):
+    """The (left) profile of a piece: one Profile, or a (left, right) pair."""
+    return piece[0] if isinstance(piece, tuple) else piece
+
+
 def _linear_taxi(model, sub, names, profile, speed, x0, edges, limit):
     from ..algorithms.fastresponse import modal_forced_response
     from ..excitation.inputs import taxi_inputs
 
-    t, U = taxi_inputs(model, profile, speed, extend=True)
+    tracks = 2 if isinstance(profile, tuple) else 1
+    t, U = taxi_inputs(model, profile, speed, tracks=tracks, extend=True)
     Y = np.asarray(modal_forced_response(_plant(sub), t, U).outputs)
     seats = {o: Y[2 + i] for i, o in enumerate(names["seats"])}
-    s = profile.distance[0] - x0 + speed * t
+    s = _lead(profile).distance[0] - x0 + speed * t
     return _summary("taxi", speed, f"taxi at {speed:g} m/s", t, s, Y[0], Y[1], seats, edges, limit)
 
 
@@ -222,15 +228,17 @@ def _linear_takeoff(model, sub, names, profile, vr, accel, x0, edges, limit):
 
     geometry = runway_geometry(model)
     T = vr / accel
-    t = _takeoff_grid(T, profile.spacing, vr, sub[0])
+    tracks = list(profile) if isinstance(profile, tuple) else [profile]
+    lead = tracks[0]
+    t = _takeoff_grid(T, lead.spacing, vr, sub[0])
     t = np.arange(t.size) * (T / (t.size - 1))
     s_lead = accel * t ** 2 / 2
-    weights = geometry.track_weights(1)[:, 0]
-    U = np.array([w * profile.height_at(profile.distance[0] + s_lead - d)
+    weights = geometry.track_weights(len(tracks))
+    U = np.array([sum(w[k] * p.height_at(p.distance[0] + s_lead - d) for k, p in enumerate(tracks))
                   for w, d in zip(weights, geometry.offsets)])
     Y = np.asarray(modal_forced_response(_plant(sub), t, U).outputs)
     seats = {o: Y[2 + i] for i, o in enumerate(names["seats"])}
-    s = profile.distance[0] - x0 + s_lead
+    s = lead.distance[0] - x0 + s_lead
     return _summary("take-off", vr, f"take-off 0 to {vr:g} m/s at {accel:g} m/s^2 (no lift)", t, s,
                     Y[0], Y[1], seats, edges, limit)
 
@@ -246,10 +254,11 @@ def _nonlinear_accelerations(plant, run, R, RD, lift=None):
 def _nonlinear_taxi(plant, profile, speed, dt, x0, edges, limit, method):
     from ..nonlinear.scenarios import runway_inputs, taxi_run
 
-    run = taxi_run(plant, profile, speed, dt=dt, method=method)
-    R, RD = runway_inputs(plant, profile, speed * run.time, speed)
+    tracks = 2 if isinstance(profile, tuple) else 1
+    run = taxi_run(plant, profile, speed, dt=dt, tracks=tracks, method=method)
+    R, RD = runway_inputs(plant, profile, speed * run.time, speed, tracks)
     cg, seats = _nonlinear_accelerations(plant, run, R, RD)
-    s = profile.distance[0] - x0 + speed * run.time
+    s = _lead(profile).distance[0] - x0 + speed * run.time
     return _summary("taxi", speed, f"taxi at {speed:g} m/s (nonlinear gear)", run.time, s,
                     run.pilot_acceleration, cg, seats, edges, limit)
 
@@ -257,11 +266,12 @@ def _nonlinear_taxi(plant, profile, speed, dt, x0, edges, limit, method):
 def _nonlinear_takeoff(plant, profile, vr, accel, dt, x0, edges, limit, method):
     from ..nonlinear.scenarios import runway_inputs, takeoff_run
 
-    run = takeoff_run(plant, profile, vr, accel, dt=dt, method=method)
+    tracks = 2 if isinstance(profile, tuple) else 1
+    run = takeoff_run(plant, profile, vr, accel, dt=dt, tracks=tracks, method=method)
     V = accel * run.time
-    R, RD = runway_inputs(plant, profile, accel * run.time ** 2 / 2, V)
+    R, RD = runway_inputs(plant, profile, accel * run.time ** 2 / 2, V, tracks)
     cg, seats = _nonlinear_accelerations(plant, run, R, RD, lift=(V / vr) ** 2)
-    s = profile.distance[0] - x0 + accel * run.time ** 2 / 2
+    s = _lead(profile).distance[0] - x0 + accel * run.time ** 2 / 2
     return _summary("take-off", vr, f"take-off 0 to {vr:g} m/s at {accel:g} m/s^2 (nonlinear gear, lift)",
                     run.time, s, run.pilot_acceleration, cg, seats, edges, limit)
 
@@ -458,15 +468,66 @@ class RunwayResponse:
         return control_plot([[mesh]], [[ax]], ax.figure)
 
 
+def _zeroed(p):
+    return p if p.height[0] == 0 else Profile(p.distance, p.height - p.height[0], p.name)
+
+
+def _pieces(profile, track, tracks, min_length, notes):
+    """The pieces run (Profiles, or (left, right) pairs), each starting at zero height; x0, x1 (m)."""
+    if tracks not in (1, 2) or isinstance(tracks, bool):
+        raise ValueError(f"tracks must be 1 or 2, got {tracks!r}")
+    if isinstance(profile, Profile):
+        if tracks == 2:
+            raise ValueError("tracks=2 needs a (left, right) pair of Profiles or a measured profile "
+                             "with two tracks")
+        return [_zeroed(profile)], profile.distance[0], profile.distance[-1]
+    if isinstance(profile, (tuple, list)):
+        if tracks != 2 or len(profile) != 2 or not all(isinstance(p, Profile) for p in profile):
+            raise ValueError("a pair of profiles is (left, right) Profiles, with tracks=2")
+        left, right = profile
+        if left.distance.size != right.distance.size or not np.allclose(left.distance, right.distance):
+            raise ValueError("the left and right profiles must share their distances")
+        return [(_zeroed(left), _zeroed(right))], left.distance[0], left.distance[-1]
+    x0, x1 = profile.distance[0], profile.distance[-1]
+    if tracks == 1:
+        pieces = [_zeroed(p) for p in profile.pieces(track, min_length)]
+        kept = pieces
+    else:
+        if len(profile.tracks) < 2:
+            raise ValueError(f"{profile.name}: tracks=2 needs two tracks, the profile has {len(profile.tracks)}")
+        off = np.array(profile.offsets)
+        li, ri = int(np.argmax(off)), int(np.argmin(off))
+        if off[li] == off[ri]:
+            raise ValueError(f"{profile.name}: tracks=2 needs the tracks' lateral offsets (left positive) "
+                             "to tell left from right; give offsets=")
+        both = np.isfinite(profile.elevation[li]) & np.isfinite(profile.elevation[ri])
+        edges = np.flatnonzero(np.diff(np.r_[0, both.astype(np.int8), 0]))
+        pieces = []
+        for a, b in zip(edges[::2], edges[1::2]):
+            if b - a >= 2 and profile.distance[b - 1] - profile.distance[a] >= min_length:
+                d = profile.distance[a:b]
+                pieces.append((_zeroed(Profile(d, profile.elevation[li, a:b], f"{profile.name} [left]")),
+                               _zeroed(Profile(d, profile.elevation[ri, a:b], f"{profile.name} [right]"))))
+        notes.append(f"two tracks: left {profile.tracks[li]!r} ({off[li]:+g} m), right "
+                     f"{profile.tracks[ri]!r} ({off[ri]:+g} m)")
+        kept = pieces
+    if not kept:
+        raise ValueError(f"{profile.name}: no piece of at least {min_length:g} m to run on")
+    if len(kept) > 1 or profile.gaps:
+        notes.append(f"profile with gaps: {len(kept)} piece(s) of at least {min_length:g} m run "
+                     "separately, each from rest; gaps not filled")
+    return kept, x0, x1
+
+
 def runway_response(profile, model=None, speeds=None, *, rotation_speed=None, count: int = 20,
                     takeoff_acceleration=None, nonlinear: bool = False, executor=None,
                     bin_length: float = 10.0, dt: float = 1e-3, method: str = "etdrk4", track=0,
-                    min_length: float = 50.0) -> RunwayResponse:
+                    min_length: float = 50.0, tracks: int = 1) -> RunwayResponse:
     """The aircraft's response along a runway at constant speeds and on a take-off run.
 
     Parameters
     ----------
-    profile : Profile or MeasuredProfile
+    profile : Profile, MeasuredProfile or (Profile, Profile)
         The runway (m). A measured profile with gaps is run piece by piece
         (pieces of at least ``min_length``), the aircraft at rest at each
         piece's start; nothing is filled in. Each piece is shifted by a
@@ -503,6 +564,12 @@ def runway_response(profile, model=None, speeds=None, *, rotation_speed=None, co
         Track of a measured profile.
     min_length : float, optional
         Shortest piece of a profile with gaps that is run (m); default 50.
+    tracks : {1, 2}, optional
+        One track (``track``) under every tyre, or two: the left and right
+        tracks of a measured profile (by their lateral offsets, left
+        positive), or a ``(left, right)`` pair of Profiles, each tyre on its
+        side's track and a tyre on the centre line on their mean
+        (:meth:`aircraft_ss.excitation.RunwayGeometry.track_weights`).
 
     Returns
     -------
@@ -541,19 +608,7 @@ def runway_response(profile, model=None, speeds=None, *, rotation_speed=None, co
         vr = positive("rotation_speed", rotation_speed, "m/s")
     bins = positive("bin_length", bin_length, "m")
     notes = []
-    if isinstance(profile, Profile):
-        pieces, x0, x1 = [profile], profile.distance[0], profile.distance[-1]
-    else:
-        pieces = profile.pieces(track, min_length)
-        x0, x1 = profile.distance[0], profile.distance[-1]
-        if not pieces:
-            raise ValueError(f"{profile.name}: no piece of at least {min_length:g} m to run on")
-        if len(pieces) > 1 or profile.gaps:
-            notes.append(f"profile with gaps: {len(pieces)} piece(s) of at least {min_length:g} m run "
-                         "separately, each from rest; gaps not filled")
-    # the aircraft starts at rest at its static equilibrium on the runway at each piece's first
-    # point: the piece is shifted to start at zero height (a measured level is not a step)
-    pieces = [p if p.height[0] == 0 else Profile(p.distance, p.height - p.height[0], p.name) for p in pieces]
+    pieces, x0, x1 = _pieces(profile, track, tracks, min_length, notes)
     from ..excitation.inputs import runway_geometry
 
     wheelbase = runway_geometry(model).wheelbase

@@ -8,7 +8,7 @@ import pytest
 
 from aircraft_ss import comfort, excitation, load_model, nonlinear
 from aircraft_ss.excitation import profiles as runway
-from aircraft_ss.roughness import runway_response
+from aircraft_ss.roughness import read_profile, runway_response
 from aircraft_ss.roughness.response import response_outputs
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "docs" / "examples"
@@ -117,3 +117,32 @@ def test_a_level_offset_is_not_a_step(model, bump):
     a = runway_response(bump, model, speeds=[20.0]).runs[0]
     b = runway_response(raised, model, speeds=[20.0]).runs[0]
     assert b.pilot_peak == pytest.approx(a.pilot_peak, rel=1e-9)
+
+
+def two_track_file(tmp_path, left, right):
+    rows = ["distance,left,right"] + [f"{d:.4f},{a:.9f},{b:.9f}" for d, a, b in zip(left.distance, left.height,
+                                                                                   right.height)]
+    (tmp_path / "two.csv").write_text("\n".join(rows) + "\n")
+    return read_profile(tmp_path / "two.csv", elevation=["left", "right"], offsets=[1.5, -1.5])
+
+
+def test_two_equal_tracks_are_one_track(model, bump, tmp_path):
+    two = two_track_file(tmp_path, bump, bump)
+    one = runway_response(bump, model, speeds=[20.0]).runs[0]
+    both = runway_response(two, model, speeds=[20.0], tracks=2).runs[0]
+    assert both.pilot_peak == pytest.approx(one.pilot_peak, rel=1e-6)
+    assert both.cg_peak == pytest.approx(one.cg_peak, rel=1e-6)
+    pair = runway_response((bump, bump), model, speeds=[20.0], rotation_speed=30.0, takeoff_acceleration=3.0,
+                           nonlinear=True, tracks=2)
+    single = runway_response(bump, model, speeds=[20.0], rotation_speed=30.0, takeoff_acceleration=3.0,
+                             nonlinear=True)
+    assert [r.pilot_peak for r in pair.runs] == pytest.approx([r.pilot_peak for r in single.runs], rel=1e-9)
+
+
+def test_opposite_tracks_roll_the_aircraft_without_bounce(model, bump):
+    down = runway.Profile(bump.distance, -bump.height)
+    one = runway_response(bump, model, speeds=[20.0]).runs[0]
+    rolled = runway_response((bump, down), model, speeds=[20.0], tracks=2).runs[0]
+    assert rolled.cg_peak < 1e-9 * one.cg_peak           # a symmetric aircraft only rolls
+    with pytest.raises(ValueError, match="tracks=2"):
+        runway_response(bump, model, speeds=[20.0], tracks=2)
