@@ -392,8 +392,27 @@ def _instances(model):
         "PopulationResult": aircraft_ss.analysis.pilot_population(model, 30, seed=1),
         "SensitivityResult": sensitivity.frequency_sensitivities(model),
         **_ground_instances(model),
+        **_roughness_instances(model),
         "_unused": PoleZeroMap,
     }
+
+
+def _roughness_instances(model):
+    """The runway-roughness result classes, on a short profile with a gap."""
+    import tempfile
+    from pathlib import Path
+
+    from aircraft_ss import roughness
+    from aircraft_ss.excitation import profiles as runway
+
+    rough = runway.iso8608("C", 120.0, seed=2, spacing=0.05)
+    path = Path(tempfile.mkdtemp()) / "p.csv"
+    path.write_text("distance,elevation\n" + "".join(
+        f"{d:g},{'' if 1000 <= i < 1010 else h}\n" for i, (d, h) in enumerate(zip(rough.distance, rough.height))))
+    measured = roughness.read_profile(path)
+    a = roughness.assess(rough, speeds=[10.0, 20.0], straightedge_length=3.0, straightedge_limit=0.005)
+    return {"MeasuredProfile": measured, "IRIResult": a.iri, "ISO8608Fit": a.fit,
+            "StraightedgeResult": a.straightedge, "RunwayResponse": a.response, "Assessment": a}
 
 
 def _ground_instances(model):

@@ -222,7 +222,7 @@ def write_runway_report(assessment, out, force: bool = False) -> Path:
     planned = runway_report_files(assessment)
     w = _Writer(out, force, planned)
     try:
-        tables = assessment.table()
+        tables = assessment.tables()
         s = assessment.summary()
         md = [f"# Runway roughness: {assessment.name}", ""]
         md += [f"- length {s['length_m']:.1f} m, spacing {1e3 * s['spacing_m']:.1f} mm",

@@ -57,7 +57,7 @@ class Assessment:
         """The profile's label."""
         return self.iri.name
 
-    def table(self) -> dict:
+    def tables(self) -> dict:
         """Every table of the assessment.
 
         Returns
@@ -76,6 +76,18 @@ class Assessment:
                 "pilot_exceedances": r.exceedance_table() if r else [],
                 "worst_sections": r.worst_sections() if r else [],
                 "gaps": gaps}
+
+    def table(self) -> list[dict]:
+        """The headline figures as rows (the package's ``table()``: rows as dicts).
+
+        Returns
+        -------
+        list of dict
+            ``quantity`` and ``value``, one row per entry of :meth:`summary`
+            (timings and notes left out; :meth:`tables` has every table).
+        """
+        return [{"quantity": k, "value": v} for k, v in self.summary().items()
+                if k not in ("timings_s", "notes")]
 
     def summary(self) -> dict:
         """The headline figures.
@@ -127,12 +139,14 @@ class Assessment:
         return self.text()
 
     def plot(self, ax=None):
-        """The profile (mm) with the IRI per segment (m/km) above it.
+        """The profile (mm) and the IRI per segment (m/km).
 
         Parameters
         ----------
-        ax : sequence of two matplotlib.axes.Axes, optional
-            Axes for the IRI and the profile; default a new figure.
+        ax : matplotlib.axes.Axes or sequence of two, optional
+            One axes: the profile in it and the IRI on a twin y axis. Two: the
+            IRI in the first, the profile in the second. Default: a new figure
+            with two panels, the IRI above the profile.
 
         Returns
         -------
@@ -142,20 +156,25 @@ class Assessment:
 
         from ..plotting import control_plot
 
-        if ax is None:
+        created = ax is None
+        if created:
             fig, ax = plt.subplots(2, 1, sharex=True, figsize=(9, 5.5),
                                    gridspec_kw={"height_ratios": [1, 1.6]})
-        top, bottom = ax
-        cp_iri = self.iri.plot(ax=top)
-        top.set_xlabel("")
-        top.set_title(f"{self.name}: IRI {self.iri.overall:.2f} m/km", fontsize="medium")
-        if isinstance(self.profile, Profile):
-            cp_p = self.profile.plot(ax=bottom, lw=0.6)
+        single = hasattr(ax, "plot")
+        if single:                                # one axes: the IRI on a twin y axis
+            bottom, top = ax, ax.twinx()
         else:
-            cp_p = self.profile.plot(ax=bottom)
-            bottom.set_title("")
+            top, bottom = ax
+        cp_p = self.profile.plot(ax=bottom, lw=0.6) if isinstance(self.profile, Profile) \
+            else self.profile.plot(ax=bottom)
+        cp_iri = self.iri.plot(ax=top, color="C3")
+        if created:
+            top.set_xlabel("")
+        bottom.set_title("")
+        (bottom if single else top).set_title(f"{self.name}: IRI {self.iri.overall:.2f} m/km",
+                                              fontsize="medium")
         lines = [list(cp_iri.lines[0][0]), list(cp_p.lines[0][0])]
-        return control_plot([[lines[0]], [lines[1]]], [[top], [bottom]], top.figure)
+        return control_plot([[lines[0]], [lines[1]]], [[top], [bottom]], bottom.figure)
 
 
 def assess(profile, model=None, speeds=None, *, rotation_speed=None, count: int = 20,
