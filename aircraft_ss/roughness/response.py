@@ -165,9 +165,13 @@ def _summary(kind, speed, label, t, s, pilot, cg, seats, edges, limit):
     from ..comfort.iso2631 import evaluate
 
     a_w, mtvv = {}, {}
+    n = t.size
+    step = t[1] - t[0]
+    if n > 2 and abs((t[-1] - t[-2]) - step) > 1e-6 * step:
+        n -= 1                        # a run cut at lift-off ends with a shorter step: comfort without it
     for name, a in seats.items():
-        if t[-1] - t[0] >= 1.0:
-            c = evaluate(t, a)
+        if t[n - 1] - t[0] >= 1.0:
+            c = evaluate(t[:n], a[:n])
             a_w[name], mtvv[name] = float(c.a_w), float(c.mtvv)
         else:
             a_w[name], mtvv[name] = math.nan, math.nan

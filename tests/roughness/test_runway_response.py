@@ -146,3 +146,10 @@ def test_opposite_tracks_roll_the_aircraft_without_bounce(model, bump):
     assert rolled.cg_peak < 1e-9 * one.cg_peak           # a symmetric aircraft only rolls
     with pytest.raises(ValueError, match="tracks=2"):
         runway_response(bump, model, speeds=[20.0], tracks=2)
+
+
+def test_nonlinear_takeoff_has_comfort_figures(model, bump):
+    r = runway_response(bump, model, speeds=[20.0], rotation_speed=20.0, takeoff_acceleration=5.0,
+                        nonlinear=True)
+    take = r.runs[-1]
+    assert take.kind == "take-off" and np.isfinite(take.a_w["pilot"]) and np.isfinite(take.mtvv["pilot"])
