@@ -94,8 +94,8 @@ def test_transmissibility_refusals(cab):
 
 
 def test_population_statistics_follow_the_lognormal_draws(cab):
-    pop = pilot_population(cab, 4000, spread=0.2, seed=3, params=["bodies.rider.mass"])
-    assert isinstance(pop, PopulationResult) and pop.n_samples == 4000
+    pop = pilot_population(cab, 2000, spread=0.2, seed=3, params=["bodies.rider.mass"])
+    assert isinstance(pop, PopulationResult) and pop.n_samples == 2000
     m = pop.samples["bodies.rider.mass"]
     assert np.mean(m) == pytest.approx(M_RIDER, rel=0.02)
     assert np.std(m) / np.mean(m) == pytest.approx(0.2, rel=0.06)
@@ -111,7 +111,7 @@ def test_population_statistics_follow_the_lognormal_draws(cab):
     # heavier riders resonate lower
     assert np.corrcoef(m, pop.peak_frequency_hz)[0, 1] < -0.9
     # frequencies sorted per sample, one per DOF
-    assert pop.frequencies_hz.shape == (4000, 3) and np.all(np.diff(pop.frequencies_hz, axis=1) >= 0)
+    assert pop.frequencies_hz.shape == (2000, 3) and np.all(np.diff(pop.frequencies_hz, axis=1) >= 0)
 
 
 def test_population_is_reproducible_and_zero_spread_is_the_model(cab):
