@@ -218,3 +218,60 @@ def test_no_module_is_a_giant():
 def test_at_least_five_floors():
     floors = {p.parent.name for p in PACKAGE.rglob("__init__.py") if p.parent != PACKAGE}
     assert len(floors & set(FLOORS)) >= 5, floors
+
+
+# -- tests mirror the layout: a test file for every module ---------------------------------------
+
+TESTS = Path(__file__).resolve().parent
+#: Modules whose tests live in another module's file (the version string is checked with the
+#: package's error type, both of the base floor and both imported by nothing else).
+TESTED_WITH = {"_version": "test_exceptions.py"}
+#: Fewest modules the test-file check must look at (today's count, 63, rounded down).
+MIN_TESTED_MODULES = 60
+
+
+def expected_test_file(package: Path, tests: Path, path: Path) -> Path:
+    """``tests/<floor>/test_<module>.py`` of a module (a leading underscore dropped)."""
+    rel = path.relative_to(package)
+    name = TESTED_WITH.get(path.stem) if rel.parent == Path(".") else None
+    return tests.joinpath(*rel.parts[:-1], name or f"test_{path.stem.lstrip('_')}.py")
+
+
+def modules_without_tests(package: Path, tests: Path) -> list[str]:
+    """Modules of ``package`` (no ``__init__.py``, no top-level 0.1 shim) without their test file."""
+    missing = []
+    for path in sorted(package.rglob("*.py")):
+        if path.name == "__init__.py" or "__pycache__" in path.parts:
+            continue
+        if path.parent == package and "_MOVED = {" in path.read_text(encoding="utf-8"):
+            continue
+        want = expected_test_file(package, tests, path)
+        if not want.is_file():
+            missing.append(f"{path.relative_to(package)} -> {want.relative_to(tests.parent)}")
+    return missing
+
+
+def test_every_module_has_its_test_file():
+    missing = modules_without_tests(PACKAGE, TESTS)
+    assert not missing, "modules without their test file:\n" + "\n".join(missing)
+    # not vacuous: every module of the walk was looked at, subpackages included
+    checked = [p for p in PACKAGE.rglob("*.py") if p.name != "__init__.py" and not is_shim(p)]
+    assert len(checked) >= MIN_TESTED_MODULES and any(p.parent != PACKAGE for p in checked)
+
+
+def test_the_test_file_check_catches_a_module_without_tests(tmp_path):
+    package, tests = tmp_path / "pkg", tmp_path / "tests"
+    for f in ("__init__.py", "model/__init__.py", "model/tested.py", "model/untested.py", "_base.py",
+              "_version.py", "old.py"):
+        (package / f).parent.mkdir(parents=True, exist_ok=True)
+        (package / f).write_text("")
+    (package / "old.py").write_text("_MOVED = {\n}\n")                 # a 0.1 shim: exempt
+    for f in ("model/test_tested.py", "test_exceptions.py", "test_untested.py", "model/test_base.py"):
+        (tests / f).parent.mkdir(parents=True, exist_ok=True)
+        (tests / f).write_text("")
+    missing = modules_without_tests(package, tests)
+    # a test file of the right name on the wrong floor does not count; the shim and __init__ are exempt
+    assert missing == ["_base.py -> tests/test_base.py", "model/untested.py -> tests/model/test_untested.py"]
+    (tests / "test_base.py").write_text("")
+    (tests / "model" / "test_untested.py").write_text("")
+    assert modules_without_tests(package, tests) == []
