@@ -230,22 +230,36 @@ TESTED_WITH = {"_version": "test_exceptions.py"}
 MIN_TESTED_MODULES = 60
 
 
-def expected_test_file(package: Path, tests: Path, path: Path) -> Path:
-    """``tests/<floor>/test_<module>.py`` of a module (a leading underscore dropped)."""
+def expected_test_file(package: Path, tests: Path, path: Path, shared=frozenset()) -> Path:
+    """``tests/<floor>/test_<module>.py`` of a module (a leading underscore dropped).
+
+    Test files need unique basenames (``tests/`` has no ``__init__.py``), so a module name that
+    several floors use (``shared``: ``active/plant.py`` and ``nonlinear/plant.py``) takes its
+    floor's name too: ``tests/<floor>/test_<floor>_<module>.py``.
+    """
     rel = path.relative_to(package)
-    name = TESTED_WITH.get(path.stem) if rel.parent == Path(".") else None
-    return tests.joinpath(*rel.parts[:-1], name or f"test_{path.stem.lstrip('_')}.py")
+    if rel.parent == Path(".") and path.stem in TESTED_WITH:
+        return tests / TESTED_WITH[path.stem]
+    stem = path.stem.lstrip("_")
+    if stem in shared:
+        stem = f"{rel.parts[-2]}_{stem}"
+    return tests.joinpath(*rel.parts[:-1], f"test_{stem}.py")
+
+
+def _modules(package: Path) -> list[Path]:
+    return [p for p in sorted(package.rglob("*.py")) if p.name != "__init__.py"
+            and "__pycache__" not in p.parts
+            and not (p.parent == package and "_MOVED = {" in p.read_text(encoding="utf-8"))]
 
 
 def modules_without_tests(package: Path, tests: Path) -> list[str]:
     """Modules of ``package`` (no ``__init__.py``, no top-level 0.1 shim) without their test file."""
+    modules = _modules(package)
+    stems = [p.stem.lstrip("_") for p in modules]
+    shared = frozenset(s for s in stems if stems.count(s) > 1)
     missing = []
-    for path in sorted(package.rglob("*.py")):
-        if path.name == "__init__.py" or "__pycache__" in path.parts:
-            continue
-        if path.parent == package and "_MOVED = {" in path.read_text(encoding="utf-8"):
-            continue
-        want = expected_test_file(package, tests, path)
+    for path in modules:
+        want = expected_test_file(package, tests, path, shared)
         if not want.is_file():
             missing.append(f"{path.relative_to(package)} -> {want.relative_to(tests.parent)}")
     return missing
@@ -255,23 +269,30 @@ def test_every_module_has_its_test_file():
     missing = modules_without_tests(PACKAGE, TESTS)
     assert not missing, "modules without their test file:\n" + "\n".join(missing)
     # not vacuous: every module of the walk was looked at, subpackages included
-    checked = [p for p in PACKAGE.rglob("*.py") if p.name != "__init__.py" and not is_shim(p)]
+    checked = _modules(PACKAGE)
     assert len(checked) >= MIN_TESTED_MODULES and any(p.parent != PACKAGE for p in checked)
+    # and the names the check asks for can live side by side: no two test files share a basename
+    names = [p.name for p in TESTS.rglob("test_*.py")]
+    assert len(names) == len(set(names)), sorted({n for n in names if names.count(n) > 1})
 
 
 def test_the_test_file_check_catches_a_module_without_tests(tmp_path):
     package, tests = tmp_path / "pkg", tmp_path / "tests"
     for f in ("__init__.py", "model/__init__.py", "model/tested.py", "model/untested.py", "_base.py",
-              "_version.py", "old.py"):
+              "_version.py", "old.py", "model/plant.py", "active/plant.py"):
         (package / f).parent.mkdir(parents=True, exist_ok=True)
         (package / f).write_text("")
     (package / "old.py").write_text("_MOVED = {\n}\n")                 # a 0.1 shim: exempt
-    for f in ("model/test_tested.py", "test_exceptions.py", "test_untested.py", "model/test_base.py"):
+    for f in ("model/test_tested.py", "test_exceptions.py", "test_untested.py", "model/test_base.py",
+              "model/test_model_plant.py", "active/test_plant.py"):
         (tests / f).parent.mkdir(parents=True, exist_ok=True)
         (tests / f).write_text("")
     missing = modules_without_tests(package, tests)
     # a test file of the right name on the wrong floor does not count; the shim and __init__ are exempt
-    assert missing == ["_base.py -> tests/test_base.py", "model/untested.py -> tests/model/test_untested.py"]
+    # and a module name two floors share wants the floor in its test file's name
+    assert missing == ["_base.py -> tests/test_base.py", "active/plant.py -> tests/active/test_active_plant.py",
+                       "model/untested.py -> tests/model/test_untested.py"]
     (tests / "test_base.py").write_text("")
     (tests / "model" / "test_untested.py").write_text("")
+    (tests / "active" / "test_active_plant.py").write_text("")
     assert modules_without_tests(package, tests) == []

@@ -1,5 +1,6 @@
-"""The active-gear plant: point sensors from the DOF outputs, acceleration = j omega velocity,
-and the modes a centreline actuator cannot reach on a symmetric aircraft."""
+"""The active-gear plant (aircraft_ss.active.plant): point sensors from the DOF outputs,
+acceleration = j omega velocity, and the modes a centreline actuator cannot reach on a symmetric
+aircraft."""
 
 import numpy as np
 import pytest

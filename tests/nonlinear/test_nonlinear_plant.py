@@ -1,5 +1,6 @@
-"""The nonlinear ground plant: static equilibrium, its linearisation is the linear model, a rigid
-rise of runway and aircraft changes nothing, lift balances weight, stacked plants are their rows."""
+"""The nonlinear ground plant (aircraft_ss.nonlinear.plant): static equilibrium, its linearisation
+is the linear model, a rigid rise of runway and aircraft changes nothing, lift balances weight,
+stacked plants are their rows."""
 
 import re
 from pathlib import Path
