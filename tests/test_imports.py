@@ -230,20 +230,21 @@ TESTED_WITH = {"_version": "test_exceptions.py"}
 MIN_TESTED_MODULES = 60
 
 
-def expected_test_file(package: Path, tests: Path, path: Path, shared=frozenset()) -> Path:
-    """``tests/<floor>/test_<module>.py`` of a module (a leading underscore dropped).
+def expected_test_files(package: Path, tests: Path, path: Path) -> tuple[Path, ...]:
+    """The test file a module may have: ``tests/<floor>/test_<module>.py`` (a leading underscore
+    dropped), or ``tests/<floor>/test_<floor>_<module>.py``.
 
-    Test files need unique basenames (``tests/`` has no ``__init__.py``), so a module name that
-    several floors use (``shared``: ``active/plant.py`` and ``nonlinear/plant.py``) takes its
-    floor's name too: ``tests/<floor>/test_<floor>_<module>.py``.
+    Test files need unique basenames (``tests/`` has no ``__init__.py``), so where two floors
+    have a module of one name (``active/plant.py``, ``nonlinear/plant.py``) at most one of them can
+    take the plain name; the other takes its floor's name too.
     """
     rel = path.relative_to(package)
     if rel.parent == Path(".") and path.stem in TESTED_WITH:
-        return tests / TESTED_WITH[path.stem]
+        return (tests / TESTED_WITH[path.stem],)
     stem = path.stem.lstrip("_")
-    if stem in shared:
-        stem = f"{rel.parts[-2]}_{stem}"
-    return tests.joinpath(*rel.parts[:-1], f"test_{stem}.py")
+    floor = tests.joinpath(*rel.parts[:-1])
+    names = [f"test_{stem}.py"] + ([f"test_{rel.parts[-2]}_{stem}.py"] if len(rel.parts) > 1 else [])
+    return tuple(floor / name for name in names)
 
 
 def _modules(package: Path) -> list[Path]:
@@ -254,14 +255,11 @@ def _modules(package: Path) -> list[Path]:
 
 def modules_without_tests(package: Path, tests: Path) -> list[str]:
     """Modules of ``package`` (no ``__init__.py``, no top-level 0.1 shim) without their test file."""
-    modules = _modules(package)
-    stems = [p.stem.lstrip("_") for p in modules]
-    shared = frozenset(s for s in stems if stems.count(s) > 1)
     missing = []
-    for path in modules:
-        want = expected_test_file(package, tests, path, shared)
-        if not want.is_file():
-            missing.append(f"{path.relative_to(package)} -> {want.relative_to(tests.parent)}")
+    for path in _modules(package):
+        want = expected_test_files(package, tests, path)
+        if not any(w.is_file() for w in want):
+            missing.append(f"{path.relative_to(package)} -> {want[0].relative_to(tests.parent)}")
     return missing
 
 
@@ -289,10 +287,10 @@ def test_the_test_file_check_catches_a_module_without_tests(tmp_path):
         (tests / f).write_text("")
     missing = modules_without_tests(package, tests)
     # a test file of the right name on the wrong floor does not count; the shim and __init__ are exempt
-    # and a module name two floors share wants the floor in its test file's name
-    assert missing == ["_base.py -> tests/test_base.py", "active/plant.py -> tests/active/test_active_plant.py",
-                       "model/untested.py -> tests/model/test_untested.py"]
+    # the floor's name in the test file's name is accepted too (a module name two floors share)
+    assert missing == ["_base.py -> tests/test_base.py", "model/untested.py -> tests/model/test_untested.py"]
+    (tests / "active" / "test_plant.py").rename(tests / "active" / "test_active_plant.py")
+    assert modules_without_tests(package, tests) == missing
     (tests / "test_base.py").write_text("")
     (tests / "model" / "test_untested.py").write_text("")
-    (tests / "active" / "test_active_plant.py").write_text("")
     assert modules_without_tests(package, tests) == []
