@@ -5,7 +5,9 @@ count; only ``if TYPE_CHECKING:`` blocks are exempt), no module imports a
 private name of another floor, and no two modules import each other, directly
 or round a circle. The walk is recursive over the whole package, and it must
 find at least as many modules as the package has today, so that a move into a
-new subpackage cannot silently shrink it.
+new subpackage cannot silently shrink it. And the tests mirror the layout: every module has its
+test file ``tests/<floor>/test_<module>.py`` (or ``test_<floor>_<module>.py``, test basenames
+being unique).
 """
 
 from __future__ import annotations
