@@ -60,14 +60,17 @@ def test_version_and_exceptions_import_no_floor():
     assert not loaded & floors, loaded & floors
 
 
-@pytest.mark.xfail(strict=True, reason="pyproject.toml still declares 0.1.0 while _version.py says 0.2.0; "
-                   "drop this mark when they agree")
 def test_pyproject_declares_the_package_version():
     try:
         import tomllib
     except ModuleNotFoundError:          # Python 3.10
         tomllib = pytest.importorskip("tomli")
     project = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))["project"]
-    if "version" in project.get("dynamic", []):
-        pytest.skip("version is dynamic")
-    assert project["version"] == _version.__version__
+    if "version" in project.get("dynamic", []):      # one source: the attribute setuptools reads
+        dynamic = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))["tool"]["setuptools"]["dynamic"]
+        assert dynamic["version"] == {"attr": "aircraft_ss._version.__version__"}
+    else:
+        assert project["version"] == _version.__version__
+    from importlib.metadata import version
+
+    assert version("aircraft_ss") == _version.__version__
