@@ -388,3 +388,35 @@ def text_table(header: Sequence[str], rows: Sequence[Sequence[str]]) -> str:
     out = [line, "-" * len(line)]
     out += ["  ".join(str(c).rjust(w) for c, w in zip(r, widths)) for r in rows]
     return "\n".join(out)
+
+
+def suggest(name, known) -> str:
+    """A ``"; did you mean 'x'?"`` hint from the known names closest to ``name`` ("" if none).
+
+    Parameters
+    ----------
+    name : str
+        The name given.
+    known : iterable of str
+        The names there are.
+
+    Returns
+    -------
+    str
+        The hint, to append to a message.
+
+    Examples
+    --------
+    >>> suggest("pelvs", ["y_p", "pelvis", "torso"])
+    "; did you mean 'pelvis'?"
+    >>> suggest("zzz", ["pelvis"])
+    ''
+    """
+    import difflib
+
+    if not isinstance(name, str):
+        return ""
+    close = difflib.get_close_matches(name, [str(k) for k in known], n=2, cutoff=0.6)
+    if not close:
+        return ""
+    return "; did you mean " + " or ".join(repr(c) for c in close) + "?"

@@ -45,7 +45,7 @@ def test_to_statespace_argument_types(kw, match):
 
 @pytest.mark.parametrize("edit, kind, name", [
     (lambda t: t + '\n[bodies.y_u_dot]\nmass = "1 kg"\n[links.extra]\ntop = "y_u_dot"\n'
-                   'bottom = "y_u"\nk = "1 N/m"\nc = "0 N*s/m"\n', "states", "y_u_dot"),
+                   'bottom = "seat_mount"\nk = "1 N/m"\nc = "0 N*s/m"\n', "states", "y_u_dot"),
     (lambda t: t.replace('actuator = "u_n"', 'actuator = "r_n"'), "inputs", "r_n"),
 ])
 def test_duplicate_signal_names_rejected_when_built(edit, kind, name):
@@ -253,3 +253,65 @@ def test_caution_zones_follow_their_equations(hours):
         assert abs(lo1 / lo2 - 1) < 0.15 and abs(hi1 / hi2 - 1) < 0.15
     with pytest.raises(ValueError, match="equation must be 'B.1' or 'B.2'"):
         caution_zone(T, "B.3")
+
+
+# -- model files: occupant chains, gears, units, names (issue 25) ---------------------------
+
+
+def test_an_occupant_chain_that_leaves_bodies_hanging_is_refused():
+    text = _paper_text().replace('bodies = ["y_s", "y_p", "y_l", "y_u", "y_h"]', 'bodies = ["y_s", "y_p"]')
+    with pytest.raises(ModelError, match=r"occupants\.pilot: the bodies y_l, y_u, y_h hang on the "
+                                         r"occupant's body 'y_p'"):
+        Model(parse_description(text))
+
+
+def test_the_complete_chain_and_the_derived_chain_agree():
+    text = _paper_text()
+    start = text.index("[occupants.pilot]")
+    derived = text[:start] + text[text.index("[gears.nose]"):]
+    declared, inferred = Model(parse_description(text)), Model(parse_description(derived))
+    assert declared.topology.occupant().bodies == inferred.topology.occupant().bodies
+    assert len(inferred.topology.occupant().bodies) == 5
+
+
+@pytest.mark.parametrize("copy", ['[gears.nose2]\ntyre = "nose_tyre"\nstrut = "nose_gear"\n',
+                                  '[links.nose_tyre2]\ntop = "y_tn"\nbottom = "ground:r_x"\n'
+                                  'k = "1 N/m"\nc = "0 N*s/m"\n'
+                                  '[gears.nose2]\ntyre = "nose_tyre2"\nstrut = "nose_gear"\n'])
+def test_two_gears_on_one_tyre_or_strut_are_refused(copy):
+    with pytest.raises(ModelError, match=r"gears\.nose2: its (tyre|strut) link '\w+' is the "
+                                         r"(tyre|strut) link of gear '\w+' already"):
+        Model(parse_description(_paper_text() + "\n" + copy))
+
+
+def test_a_number_without_its_unit_names_the_missing_unit():
+    import sys
+    from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).parent / "model"))
+    from test_beam import beam_text
+
+    with pytest.raises(ModelError, match=r"beams\.b\.EI: the number 120000000\.0 has no unit: a "
+                                         r"bending stiffness .* '120000000\.0 N\*m\^2'"):
+        parse_description(beam_text(10, EI_text="1.2e8"))
+    with pytest.raises(ModelError, match=r"beams\.b\.EI: '1\.2e8' has no unit: .* '1\.2e8 N\*m\^2'"):
+        parse_description(beam_text(10, EI_text='"1.2e8"'))
+
+
+@pytest.mark.parametrize("old, new", [("[bodies.y_h]", '[bodies.""]'),
+                                      ("[links.neck]", '[links." neck"]'),
+                                      ("[gears.nose]", '[gears.""]'),
+                                      ("[occupants.pilot]", '[occupants.""]')])
+def test_empty_or_padded_names_are_refused(old, new):
+    assert old in _paper_text()
+    with pytest.raises(ModelError, match=r"bad name '( neck)?' \(a name must be non-empty"):
+        parse_description(_paper_text().replace(old, new, 1))
+
+
+@pytest.mark.parametrize("old, new, hint", [('top = "y_h"', 'top = "y_hh"', "'y_h'"),
+                                            ('tyre = "nose_tyre"', 'tyre = "nose_tire"', "'nose_tyre'")])
+def test_unknown_names_suggest_the_close_known_ones(old, new, hint):
+    with pytest.raises(ModelError, match=rf"did you mean {hint}"):
+        parse_description(_paper_text().replace(old, new, 1))
+    with pytest.raises(ModelError, match=r"no occupant 'pilto'.*did you mean 'pilot'"):
+        paper_model().topology.occupant("pilto")

@@ -8,6 +8,7 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
+from .._checks import suggest
 from ..exceptions import ModelError
 from .description import GROUND, Beam, Body, Description, GearRole, Link, OccupantRole, Parameter, Point, _check_value
 from .units import UnitError, parse_quantity
@@ -59,6 +60,15 @@ def _unknown_keys(table: Mapping[str, Any], allowed: set[str], where: str) -> No
         )
 
 
+def _names(table: Mapping[str, Any], where: str) -> Mapping[str, Any]:
+    """``table`` after checking that every key is a usable name (non-empty, no padding)."""
+    for key in table:
+        if not key or key.strip() != key or any(c in key for c in ".:\"' "):
+            raise ModelError(f"{where}: bad name {key!r} (a name must be non-empty, without "
+                             f"spaces, quotes, '.' or ':')")
+    return table
+
+
 def _table(value: Any, where: str) -> Mapping[str, Any]:
     if not isinstance(value, Mapping):
         raise ModelError(f"{where}: expected a table, got {type(value).__name__}")
@@ -84,8 +94,6 @@ class _Reader:
         path = f"{section}.{name}.{key}"
         where = self.where(section, name, key)
         text = entry[key]
-        if not isinstance(text, str):
-            raise ModelError(f"{where}: expected a string with a unit, e.g. '1 kg', got {text!r}")
         try:
             value = parse_quantity(text, dimension)
         except UnitError as exc:
@@ -202,7 +210,7 @@ def _read_bodies(data: Mapping[str, Any], r: _Reader) -> list[Body]:
     """The ``[bodies]`` table: each body with exactly one of a mass or an inertia."""
     # bodies -------------------------------------------------------------
     bodies: list[Body] = []
-    for bname, entry in _table(data.get("bodies", {}), r.where("bodies")).items():
+    for bname, entry in _names(_table(data.get("bodies", {}), r.where("bodies")), r.where("bodies")).items():
         entry = _table(entry, r.where("bodies", bname))
         _unknown_keys(entry, _BODY_KEYS, r.where("bodies", bname))
         has = [k for k in ("mass", "inertia") if k in entry]
@@ -245,7 +253,7 @@ def _read_fuselage(data: Mapping[str, Any], r: _Reader, bodies: list[Body],
                 continue
             dof = _string(dof, r.where("fuselage", role))
             if dof not in by_name:
-                raise ModelError(f"{r.where('fuselage', role)}: no body {dof!r}")
+                raise ModelError(f"{r.where('fuselage', role)}: no body {dof!r}" + suggest(dof, by_name))
             if by_name[dof].rotational != (role != "bounce"):
                 need = "an inertia" if role != "bounce" else "a mass"
                 raise ModelError(f"{r.where('fuselage', role)}: body {dof!r} must have {need}")
@@ -271,7 +279,7 @@ def _read_points(data: Mapping[str, Any], r: _Reader, fuselage: Mapping[str, str
     if "points" in data:
         if not fuselage:
             raise ModelError(f"{r.where('points')}: points need a [fuselage] table")
-        for pname, entry in _table(data["points"], r.where("points")).items():
+        for pname, entry in _names(_table(data["points"], r.where("points")), r.where("points")).items():
             entry = _table(entry, r.where("points", pname))
             _unknown_keys(entry, _POINT_KEYS, r.where("points", pname))
             if pname in by_name:
@@ -304,7 +312,7 @@ def _read_links(data: Mapping[str, Any], r: _Reader, by_name: Mapping[str, Body]
     # links --------------------------------------------------------------
     links: list[Link] = []
     actuators: set[str] = set()
-    for lname, entry in _table(data.get("links", {}), r.where("links")).items():
+    for lname, entry in _names(_table(data.get("links", {}), r.where("links")), r.where("links")).items():
         entry = _table(entry, r.where("links", lname))
         where = r.where("links", lname)
         _unknown_keys(entry, _LINK_KEYS, where)
@@ -325,7 +333,8 @@ def _read_links(data: Mapping[str, Any], r: _Reader, by_name: Mapping[str, Body]
                     )
             elif place not in point_names:
                 raise ModelError(
-                    f"{r.where('links', lname, key)}: no body or point {place!r} "
+                    f"{r.where('links', lname, key)}: no body or point {place!r}"
+                    f"{suggest(place, [*by_name, *point_names]) or ' '}"
                     f"(bodies: {', '.join(by_name)}; points: {', '.join(point_names) or 'none'}; "
                     f"or 'ground:<input>')"
                 )
@@ -391,7 +400,7 @@ def _read_roles(data: Mapping[str, Any], r: _Reader, by_name: Mapping[str, Body]
     occupants = gears = None
     if "occupants" in data:
         occupants = []
-        for oname, entry in _table(data["occupants"], r.where("occupants")).items():
+        for oname, entry in _names(_table(data["occupants"], r.where("occupants")), r.where("occupants")).items():
             where = r.where("occupants", oname)
             entry = _table(entry, where)
             _unknown_keys(entry, _OCCUPANT_KEYS, where)
@@ -407,18 +416,20 @@ def _read_roles(data: Mapping[str, Any], r: _Reader, by_name: Mapping[str, Body]
                 b = _string(b, r.where("occupants", oname, "bodies"))
                 if b not in by_name or by_name[b].rotational:
                     raise ModelError(
-                        f"{r.where('occupants', oname, 'bodies')}: no translational body {b!r}")
+                        f"{r.where('occupants', oname, 'bodies')}: no translational body {b!r}"
+                        + suggest(b, [k for k, v in by_name.items() if not v.rotational]))
             if len(set(chain)) != len(chain):
                 raise ModelError(f"{r.where('occupants', oname, 'bodies')}: a body is listed twice")
             point = _string(entry["point"], r.where("occupants", oname, "point"))
             if point not in point_names:
-                raise ModelError(f"{r.where('occupants', oname, 'point')}: no point {point!r}")
+                raise ModelError(f"{r.where('occupants', oname, 'point')}: no point {point!r}"
+                                 + suggest(point, point_names))
             occupants.append(OccupantRole(oname, tuple(chain), point,
                                           _string(entry.get("label", ""), where)))
         occupants = tuple(occupants)
     if "gears" in data:
         gears = []
-        for gname, entry in _table(data["gears"], r.where("gears")).items():
+        for gname, entry in _names(_table(data["gears"], r.where("gears")), r.where("gears")).items():
             where = r.where("gears", gname)
             entry = _table(entry, where)
             _unknown_keys(entry, _GEAR_KEYS, where)
@@ -428,7 +439,8 @@ def _read_roles(data: Mapping[str, Any], r: _Reader, by_name: Mapping[str, Body]
                     raise ModelError(f"{where}: missing key {key!r}")
                 names[key] = _string(entry[key], r.where("gears", gname, key))
                 if names[key] not in link_names:
-                    raise ModelError(f"{r.where('gears', gname, key)}: no link {names[key]!r}")
+                    raise ModelError(f"{r.where('gears', gname, key)}: no link {names[key]!r}"
+                                     + suggest(names[key], link_names))
             oleo = _read_oleo(entry["oleo"], r, gname) if "oleo" in entry else None
             tyre_law = None
             if "tyre_law" in entry:
@@ -505,7 +517,7 @@ def _read_beams(data: Mapping[str, Any], r: _Reader, taken: set[str]):
     """The ``[beams]`` table: Beam entries and their node bodies (in node order)."""
     beams: list[Beam] = []
     bodies: list[Body] = []
-    for bname, entry in _table(data.get("beams", {}), r.where("beams")).items():
+    for bname, entry in _names(_table(data.get("beams", {}), r.where("beams")), r.where("beams")).items():
         where = r.where("beams", bname)
         entry = _table(entry, where)
         _unknown_keys(entry, _BEAM_KEYS, where)
@@ -523,8 +535,6 @@ def _read_beams(data: Mapping[str, Any], r: _Reader, taken: set[str]):
 
         def one(text, path, dimension, symbol=None, source=source):
             at = f"{r.source}: {path}"
-            if not isinstance(text, str):
-                raise ModelError(f"{at}: expected a string with a unit, got {text!r}")
             try:
                 value = parse_quantity(text, dimension)
             except UnitError as exc:
@@ -538,7 +548,7 @@ def _read_beams(data: Mapping[str, Any], r: _Reader, taken: set[str]):
             """Paths of a per-node or per-element list (or one uniform value)."""
             base = f"beams.{bname}.{key}"
             given = entry.get(key, default)
-            if isinstance(given, str):
+            if isinstance(given, (str, int, float)) and not isinstance(given, bool):
                 return (one(given, base, dimension, symbols.get(key)),) * count
             if not isinstance(given, list) or len(given) != count:
                 raise ModelError(f"{r.where('beams', bname, key)}: expected one value or a list "

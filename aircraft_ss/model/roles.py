@@ -25,6 +25,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
+from .._checks import suggest
 from ..exceptions import ModelError
 from .description import GROUND, Description, GearRole, OccupantRole
 
@@ -180,7 +181,8 @@ class Topology:
             if occ.name == name:
                 return occ
         raise ModelError(
-            f"no occupant {name!r}; the model has {', '.join(o.name for o in self.occupants)}")
+            f"no occupant {name!r}; the model has {', '.join(o.name for o in self.occupants)}"
+            + suggest(name, [o.name for o in self.occupants]))
 
     def gear(self, name: str) -> Gear:
         """One gear by name.
@@ -203,7 +205,8 @@ class Topology:
             if gear.name == name:
                 return gear
         raise ModelError(
-            f"no gear {name!r}; the model has {', '.join(g.name for g in self.gears) or 'none'}")
+            f"no gear {name!r}; the model has {', '.join(g.name for g in self.gears) or 'none'}"
+            + suggest(name, [g.name for g in self.gears]))
 
     @property
     def occupant_bodies(self) -> tuple[str, ...]:
@@ -257,6 +260,15 @@ def topology(source: Model | Description) -> Topology:
                 raise ModelError(
                     f"{desc.source}: body {b!r} belongs to occupants {seen[b]!r} and {occ.name!r}")
             seen[b] = occ.name
+    for key, what in (("tyre_link", "tyre link"), ("strut", "strut link")):
+        owner: dict[str, str] = {}
+        for gear in gears:
+            used = getattr(gear, key)
+            if used in owner:
+                raise ModelError(
+                    f"{desc.source}: gears.{gear.name}: its {what} {used!r} is the {what} of gear "
+                    f"{owner[used]!r} already; each tyre and each strut belongs to one gear")
+            owner[used] = gear.name
     for gear in gears:
         if gear.tyre in seen:
             raise ModelError(
@@ -427,10 +439,55 @@ def _resolve_occupant(desc: Description, role: OccupantRole) -> Occupant:
     if apart:
         raise ModelError(f"{where}: body {apart[0]!r} is not linked to the seat {seat!r} "
                          f"through the occupant's own bodies")
+    hanging = _hanging(desc, set(role.bodies))
+    if hanging:
+        holder, group = hanging
+        raise ModelError(
+            f"{where}: the bodies {', '.join(group)} hang on the occupant's body {holder!r} and "
+            f"on nothing else, but are not in its chain; add them to occupants.{role.name}.bodies "
+            f"(from the seat up to the head) or leave out [occupants] to have the chain derived")
     ground = role.point.startswith(GROUND)
     return Occupant(role.name, tuple(role.bodies), seat_links[0].name,
                     None if ground else role.point,
                     role.point[len(GROUND):] if ground else None, role.label)
+
+
+def _hanging(desc: Description, chain: set[str]):
+    """A group of bodies attached to the structure only through ``chain``, or None.
+
+    Returns ``(chain body it hangs on, its bodies in state order)``: bodies
+    reached by links from the chain (not through it) that touch no ground
+    input, no fuselage point, no fuselage or beam DOF and nothing else.
+    """
+    structure = {d for d in desc.fuselage.values() if d}
+    structure |= {d for beam in desc.beams for d in (*beam.w, *beam.psi)}
+    order = {d: i for i, d in enumerate(desc.dofs)}
+    adj: dict[str, list[str]] = {}
+    for link in desc.links:
+        adj.setdefault(link.top, []).append(link.bottom)
+        adj.setdefault(link.bottom, []).append(link.top)
+    seen: set[str] = set()
+    for body in sorted(chain, key=order.__getitem__):
+        for start in adj.get(body, []):
+            if start in chain or start in seen or start not in order or start in structure:
+                continue
+            group, stack, anchored = set(), [start], False
+            while stack:
+                x = stack.pop()
+                if x in group:
+                    continue
+                group.add(x)
+                for nb in adj.get(x, []):
+                    if nb in chain:
+                        continue
+                    if nb not in order or nb in structure:     # ground, point, fuselage
+                        anchored = True
+                    else:
+                        stack.append(nb)
+            seen |= group
+            if not anchored:
+                return body, sorted(group, key=order.__getitem__)
+    return None
 
 
 def _resolve_gear(desc: Description, role: GearRole) -> Gear:

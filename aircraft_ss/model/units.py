@@ -159,14 +159,19 @@ def parse_quantity(text: str, dimension: str) -> float:
     """
     if dimension not in DIMENSIONS:
         raise UnitError(f"unknown dimension {dimension!r}")
+    example = _EXAMPLES[dimension]
+    if isinstance(text, (int, float)) and not isinstance(text, bool):
+        raise UnitError(f"the number {text!r} has no unit: a {dimension} is written with its "
+                        f"unit, as a string such as '{text!r} {example}'")
     if not isinstance(text, str):
-        raise UnitError(
-            f"expected a string with a unit such as '1 {_EXAMPLES[dimension]}', got {text!r}"
-        )
+        raise UnitError(f"expected a string with a unit such as '1 {example}', got {text!r}")
     match = _NUMBER.match(text)
     if match is None:
         raise UnitError(f"{text!r} is not a number followed by a unit")
     number, unit = match.groups()
+    if not unit:
+        raise UnitError(f"{text!r} has no unit: a {dimension} is written with its unit, "
+                        f"such as '{number} {example}'")
     factor, dim = _parse_unit(unit)
     if dim != DIMENSIONS[dimension]:
         raise UnitError(

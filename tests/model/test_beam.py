@@ -144,3 +144,45 @@ def _link_part(desc, a):
 def test_bad_beam_input_names_the_entry(mutate, match):
     with pytest.raises(ModelError, match=match):
         parse_description(mutate(beam_text(4)))
+
+
+# -- scale-aware conditioning (issue 25) ----------------------------------------------------
+
+GEARS = ('[points.p]\naft = "1 m"\n[points.q]\naft = "10 m"\n'
+         + "".join(f'[bodies.t{i}]\nmass = "100 kg"\n[links.s{i}]\ntop = "{pt}"\nbottom = "t{i}"\n'
+                   f'k = "1e6 N/m"\nc = "1e3 N*s/m"\n[links.ty{i}]\ntop = "t{i}"\n'
+                   f'bottom = "ground:r{i}"\nk = "1e6 N/m"\nc = "0 N*s/m"\n'
+                   for i, pt in ((1, "p"), (2, "q"))))
+
+
+def test_a_fine_valid_mesh_loads_and_its_slow_modes_converge():
+    import warnings
+
+    from aircraft_ss.model import Model
+
+    coarse = Model(parse_description(beam_text(40, extra=GEARS))).modes().omega[:4]
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)        # the state-space resolution note
+        fine = Model(parse_description(beam_text(400, extra=GEARS))).modes().omega[:4]
+    # nested meshes: the Ritz bound fine <= coarse holds up to the rounding the fine model
+    # states (about 2.5e-7 of omega at 400 elements); without the inverse solve of the slow
+    # modes the slowest came out 1e-4 low at 400 elements and 7 % low at 1,000
+    assert np.all(fine <= coarse * (1 + 1e-6))
+    np.testing.assert_allclose(fine, coarse, rtol=1e-5)
+
+
+def test_a_far_too_short_element_is_named_not_called_a_free_body():
+    from aircraft_ss.model import Model
+
+    xs = np.r_[np.linspace(X0, X0 + LENGTH, 11)[:5], X0 + 8 + 1e-10, np.linspace(X0, X0 + LENGTH, 11)[5:]]
+    with pytest.raises(ModelError, match=r"shortest beam element, beams\.b element 5 .* is 1e-10 m long"):
+        Model(parse_description(beam_text(11, extra=GEARS, stations=xs)))
+
+
+def test_a_truly_free_beam_is_refused_naming_its_motion():
+    from aircraft_ss.model import Model
+
+    one_gear = GEARS.split("[bodies.t2]")[0].replace('[points.q]\naft = "10 m"\n', "")
+    with pytest.raises(ModelError, match=r"free body .* the motion involves w_1, .*psi"):
+        Model(parse_description(beam_text(10, extra=one_gear)))       # it rotates about the gear
+    Model(parse_description(beam_text(10, extra=GEARS)))              # two gears hold it

@@ -53,7 +53,7 @@ CASES = [
     ("zero length", lambda t: replace_once(t, 'forward = "7000 mm"', 'forward = "0 mm"'),
      r"points\.seat_mount\.forward: length must be positive"),
     ("missing unit", lambda t: replace_once(t, 'mass = "130 kg"', 'mass = 130'),
-     r"bodies\.y_tn\.mass: expected a string with a unit"),
+     r"bodies\.y_tn\.mass: the number 130 has no unit: .*'130 kg'"),
     ("link to missing DOF", lambda t: replace_once(t, 'top = "y_h"', 'top = "y_head"'),
      r"links\.neck\.top: no body or point 'y_head'"),
     ("link to missing point", lambda t: replace_once(t, 'bottom = "seat_mount"', 'bottom = "seat_rail"'),

@@ -35,7 +35,9 @@ def test_same_quantity_two_spellings_agree():
     ("1e400 kg", "mass", "not finite"),
     ("1 N/m/s", "damping", "more than one"),
     ("1 N/", "stiffness", "empty side"),
-    (130, "mass", "expected a string"),
+    (130, "mass", "the number 130 has no unit: .* .130 kg."),
+    ("130", "mass", "has no unit: .* .130 kg."),
+    ([130], "mass", "expected a string"),
 ])
 def test_bad_quantities(text, dim, match):
     with pytest.raises(UnitError, match=match):
