@@ -8,6 +8,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from ._checks import flag
 from .algorithms.grids import RIDE_BAND_HZ
 
 __all__ = ['MAX_CHANNELS', 'STYLES', 'bode', 'channel_grid', 'control_plot', 'display_scale', 'draw_pole_zero_map',
@@ -307,6 +308,8 @@ def bode(curves, *, magnitude_label: str, title: str | None = None, fig=None, ax
     Curves are told apart by colour, dash pattern and (from the fifth on)
     sparse markers.
     """
+    phase = flag("phase", phase)
+    db = flag("db", db)
     import matplotlib.pyplot as plt
 
     curves = list(curves)
@@ -589,6 +592,8 @@ def draw_pole_zero_map(pzmap, *, ax=None, full: bool = False, band_hz=RIDE_BAND_
     control.ControlPlot
         One axes; ``lines`` holds the marker artists.
     """
+    full = flag("full", full)
+    labels = flag("labels", labels)
     ax = new_axes(ax, figsize=(8, 6.5))
     p, z = np.asarray(pzmap.poles, complex), np.asarray(pzmap.zeros, complex)
     pk = np.asarray(pzmap.pole_kinds, object)

@@ -315,3 +315,117 @@ def test_unknown_names_suggest_the_close_known_ones(old, new, hint):
         parse_description(_paper_text().replace(old, new, 1))
     with pytest.raises(ModelError, match=r"no occupant 'pilto'.*did you mean 'pilot'"):
         paper_model().topology.occupant("pilto")
+
+
+# -- booleans, tolerances, limits, names in comparisons (issue 25) -------------------------
+
+
+def _bool_calls():
+    from aircraft_ss.analysis.freevibration import free_vibration
+    from aircraft_ss.excitation import inputs, profiles
+
+    model = paper_model()
+    bump = profiles.one_minus_cosine(0.03, 5.0, total_length=30.0)
+    return [
+        ("extend", lambda v: inputs.taxi(model, bump, 10.0, extend=v)),
+        ("extend", lambda v: inputs.taxi_inputs(model, bump, 10.0, extend=v)),
+        ("damping", lambda v: inputs.landing_impact(model, 1.0, np.linspace(0, 1, 101), damping=v)),
+        ("damping", lambda v: free_vibration(model, damping=v)),
+        ("include_damping", lambda v: model.frequency_sensitivities(include_damping=v)),
+        ("allow_unstable", lambda v: __import__("aircraft_ss.active", fromlist=["x"]).lqr_design(
+            model, allow_unstable=v)),
+    ]
+
+
+@pytest.mark.parametrize("i", range(6))
+@pytest.mark.parametrize("value", ["no", 1, None])
+def test_boolean_arguments_are_booleans(i, value):
+    name, call = _bool_calls()[i]
+    with pytest.raises(ValueError, match=rf"{name} must be True or False, got {value!r}"):
+        call(value)
+
+
+def test_every_boolean_argument_of_the_package_goes_through_flag():
+    # each public function with a bool default checks it with _checks.flag at entry
+    import ast
+    import pathlib
+
+    import aircraft_ss
+
+    root = pathlib.Path(aircraft_ss.__file__).parent
+    missing = []
+    exempt = {"sweeps.py"}             # its batched loop is being reworked; sweep() forwards them
+    for path in root.rglob("*.py"):
+        if path.name in exempt or path.name.startswith("_") and path.name != "_safe_io.py":
+            continue
+        tree = ast.parse(path.read_text(encoding="utf-8"))
+        for node in ast.walk(tree):
+            if not isinstance(node, ast.FunctionDef) or node.name.startswith("_") and node.name != "__init__":
+                continue
+            a = node.args
+            pos = a.posonlyargs + a.args
+            pairs = list(zip(pos[len(pos) - len(a.defaults):], a.defaults)) + list(zip(a.kwonlyargs, a.kw_defaults))
+            body = ast.unparse(node)
+            for arg, default in pairs:
+                if isinstance(default, ast.Constant) and isinstance(default.value, bool):
+                    if f"flag('{arg.arg}', {arg.arg})" not in body:
+                        missing.append(f"{path.relative_to(root)}:{node.name}({arg.arg})")
+    assert not missing, missing
+
+
+@pytest.mark.parametrize("tol", [-0.1, 0.0, float("nan"), float("inf")])
+def test_comparison_tolerances_positive_and_finite(tol):
+    from aircraft_ss.comfort.cabin import stiffness_sweep
+    from aircraft_ss.nonlinear import GroundPlant
+    from aircraft_ss.nonlinear.validity import compare_bumps, compare_landings
+
+    plant = GroundPlant(paper_model())
+    for call in (lambda: compare_landings(plant, [1.0], tolerance=tol),
+                 lambda: compare_bumps(plant, [0.01], tolerance=tol),
+                 lambda: stiffness_sweep(tolerance=tol)):
+        with pytest.raises(ValueError, match=r"tolerance must be finite and > 0"):
+            call()
+
+
+@pytest.mark.parametrize("limit", [-1.0, 0.0, float("nan"), float("inf"), "big"])
+def test_pole_zero_map_limit_positive_and_finite(limit):
+    from aircraft_ss.analysis.polezero import channel_zeros, pole_zero_map
+
+    sys = paper_model().to_statespace()[0, 0]
+    with pytest.raises(ValueError, match=r"limit must be"):
+        pole_zero_map(sys, limit=limit)
+    with pytest.raises(ValueError, match=r"limit must be"):
+        channel_zeros(sys, limit=limit)
+
+
+def test_pole_zero_map_of_a_discrete_system_is_refused():
+    import control
+
+    from aircraft_ss.analysis.polezero import pole_zero_map
+
+    with pytest.raises(ValueError, match=r"discrete-time \(dt = 0.01\)"):
+        pole_zero_map(control.c2d(control.ss(-1.0, 1.0, 1.0, 0.0), 0.01))
+
+
+def test_hinf_bisection_stops_at_float_resolution_with_a_warning():
+    import control
+
+    from aircraft_ss.active.robust import hinf_design
+
+    P = control.ss(-1.0, [[1.0, 0.0, 1.0]], [[1.0], [0.0], [1.0]], [[0, 0, 0], [0, 0, 1.0], [0, 1.0, 0]])
+    with pytest.warns(RuntimeWarning, match="below the float resolution"):
+        d = hinf_design(P, nmeas=1, ncon=1, tol=1e-300)
+    assert abs(d.gamma - (3 ** 0.5 - 1)) < 1e-9            # the closed-form optimum
+
+
+def test_compare_nonlinear_refuses_two_designs_of_one_name():
+    from aircraft_ss import active
+    from aircraft_ss.excitation import profiles
+    from aircraft_ss.nonlinear import GroundPlant
+    from aircraft_ss.nonlinear.closedloop import compare_nonlinear
+
+    model = paper_model()
+    a, b = active.lqr_design(model), active.lqr_design(model, head=10.0)
+    bump = profiles.one_minus_cosine(0.01, 5.0, total_length=30.0)
+    with pytest.raises(ValueError, match=r"designs\[1\]: the name 'lqr' is that of designs\[0\]"):
+        compare_nonlinear(GroundPlant(model), [a, b], bump, 10.0, 1.0)

@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 import control
 import numpy as np
 
-from .._checks import check_speed, identifier, non_negative, positive, text_table
+from .._checks import check_speed, flag, identifier, non_negative, positive, text_table
 from ..algorithms import riccati as _solvers
 from ..algorithms.signals import close_loop_by_name as _feedback
 from ..exceptions import ModelError
@@ -236,6 +236,7 @@ def closed_loop_design(name: str, kind: str, plant, controller, gain, *, argumen
     UnstableDesignError
         If the closed loop has a pole with Re >= 0 and not ``allow_unstable``.
     """
+    allow_unstable = flag("allow_unstable", allow_unstable)
     return _finish(identifier("name", name), kind, plant, controller, gain, argument, allow_unstable,
                    estimator_gain, parameters, sysplant)
 
@@ -325,6 +326,7 @@ def skyhook_design(model, c_sky: float = 1e5, name: str = "skyhook",
     >>> print(d.controller.D[0, 0])
     -200000.0
     """
+    allow_unstable = flag("allow_unstable", allow_unstable)
     plant = _as_plant(model)
     identifier("name", name)
     c_sky = non_negative("c_sky", c_sky, "N*s/m")
@@ -532,6 +534,7 @@ def lqr_design(model, *, gain=None, name: str = "lqr", allow_unstable: bool = Fa
     >>> d.stable, d.gain.shape
     (True, (3, 22))
     """
+    allow_unstable = flag("allow_unstable", allow_unstable)
     plant = _as_plant(model)
     identifier("name", name)
     cost = lqr_cost(plant, occupant=occupant, **weights)
@@ -657,6 +660,7 @@ def lqg_design(model, *, gain=None, speed: float = 10.0, roughness_class: float 
     >>> d.stable, d.controller.nstates, d.controller.input_labels[-1]
     (True, 25, 'floor_ddot')
     """
+    allow_unstable = flag("allow_unstable", allow_unstable)
     plant = _as_plant(model)
     identifier("name", name)
     speed = check_speed(speed)

@@ -9,6 +9,8 @@ import numpy as np
 import scipy.linalg
 import scipy.optimize
 
+from .._checks import flag
+
 __all__ = ['batched_eigh', 'mac_matrix', 'track_modes']
 
 
@@ -89,6 +91,7 @@ def batched_eigh(K, M, vectors: bool = True):
     array([[ 1.,  3.],
            [ 4., 12.]])
     """
+    vectors = flag("vectors", vectors)
     K = np.asarray(K, dtype=float)
     M = np.asarray(M, dtype=float)
     if K.ndim == 2:

@@ -3,13 +3,14 @@
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import dataclass, field
 
 import control
 import numpy as np
 import scipy.linalg
 
-from .._checks import positive
+from .._checks import flag, positive
 
 __all__ = ['GeneralizedPlant', 'RankConditionError', 'GammaNotReachedError', 'h2_norm', 'hinf_norm']
 
@@ -238,6 +239,7 @@ def hinf_norm(sys: control.StateSpace, tol: float = 1e-6, return_frequency: bool
     >>> print(round(hinf_norm(control.ss(g)), 5))
     5.02519
     """
+    return_frequency = flag("return_frequency", return_frequency)
     tol = positive("tol", tol, "-")
     A, B, C, D = abcd(sys)
     n = A.shape[0]
@@ -451,5 +453,10 @@ def bisect_gamma(s: StandardForm, tol: float, gamma_max: float) -> tuple[float, 
             return 0.0, hi
     while hi / lo - 1 > tol:
         mid = math.sqrt(lo * hi)
+        if not lo < mid < hi:            # the bracket is two neighbouring floats
+            warnings.warn(f"gamma bisection: tol={tol:g} is below the float resolution at "
+                          f"gamma = {hi:.17g}; stopped at a bracket of {hi / lo - 1:.1e}",
+                          RuntimeWarning, stacklevel=3)
+            break
         lo, hi = (lo, mid) if feasible(mid) else (mid, hi)
     return lo, hi

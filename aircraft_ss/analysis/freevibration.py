@@ -10,7 +10,7 @@ from typing import TYPE_CHECKING
 import control
 import numpy as np
 
-from .._checks import positive
+from .._checks import flag, positive
 from ..algorithms.fastresponse import COND_MAX, ModalForm
 
 if TYPE_CHECKING:
@@ -76,6 +76,7 @@ def free_vibration(model: Model, x0: Mapping[str, float] | None = None, duration
     >>> print(f"{abs(y).max() * 1e3:.2f} mm")
     1.00 mm
     """
+    damping = flag("damping", damping)
     if x0 is None:
         if not model.topology.gears:
             raise ValueError(f"x0: the {model.variant!r} variant has no gear, so no default "
@@ -267,6 +268,7 @@ class DampedModes:
         >>> cplt.axes[0, 0].get_xlabel()
         'real part σ (rad/s)'
         """
+        full = flag("full", full)
         return self.pole_zero_map().plot(ax, full=full, band_hz=band_hz, title=title)
 
     def __str__(self) -> str:
@@ -395,6 +397,7 @@ class FreeVibrationStudy:
         -------
         float
         """
+        damped = flag("damped", damped)
         r = self.runs[amplitude, damped]
         return float(np.abs(r.outputs[r.output_labels.index(output)]).max())
 

@@ -16,6 +16,8 @@ import control
 import numpy as np
 import scipy.linalg
 
+from .._checks import flag, positive
+
 __all__ = ["ZERO_LIMIT", "PoleZeroMap", "channel_zeros", "pole_zero_map"]
 
 #: Zeros farther from the origin than this multiple of the largest pole
@@ -57,6 +59,7 @@ def channel_zeros(system: control.StateSpace, limit: float = ZERO_LIMIT) -> np.n
     >>> channel_zeros(sys).round(9)
     array([-2.+0.j])
     """
+    limit = positive("limit", limit, "(relative to the largest pole)")
     if system.ninputs != 1 or system.noutputs != 1:
         raise ValueError(f"channel_zeros: need a SISO system, got {system.noutputs} outputs x "
                          f"{system.ninputs} inputs")
@@ -150,6 +153,8 @@ class PoleZeroMap:
             Axes in rad/s, damping-ratio rays and natural-frequency arcs
             labelled in Hz; see :func:`aircraft_ss.plotting.draw_pole_zero_map`.
         """
+        full = flag("full", full)
+        labels = flag("labels", labels)
         from ..plotting import draw_pole_zero_map
 
         return draw_pole_zero_map(self, ax=ax, full=full, band_hz=band_hz, title=title,
@@ -198,6 +203,14 @@ def pole_zero_map(system: control.StateSpace, modes=None, delay_states=(), *,
     >>> len(pz.in_band()) > 10
     True
     """
+    if not isinstance(system, control.StateSpace):
+        raise ValueError(f"pole_zero_map: system must be a control.StateSpace, got "
+                         f"{type(system).__name__}")
+    if control.isdtime(system, strict=True):
+        raise ValueError(f"pole_zero_map: system is discrete-time (dt = {system.dt}); the map "
+                         f"draws s-plane damping rays and labels poles by rad/s: convert it "
+                         f"first (e.g. with control.ss of the continuous plant)")
+    limit = positive("limit", limit, "(relative to the largest pole)")
     A = np.asarray(system.A, dtype=float)
     n = A.shape[0]
     Ab, (scale, _) = scipy.linalg.matrix_balance(A, permute=False, separate=True)

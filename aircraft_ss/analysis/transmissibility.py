@@ -8,7 +8,7 @@ from typing import TYPE_CHECKING
 import control
 import numpy as np
 
-from .._checks import frequencies
+from .._checks import flag, frequencies
 from ..algorithms.fastresponse import modal_frequency_response
 from ..algorithms.grids import frequency_grid
 from ..algorithms.peaks import find_peaks
@@ -235,6 +235,7 @@ class Transmissibility:
             See :func:`aircraft_ss.plotting.bode`: the phases of all curves
             on consistent branches, curves told apart by line style.
         """
+        phase = flag("phase", phase)
         from ..plotting import bode
 
         if ax is not None and np.size(np.asarray(ax, dtype=object)) == 1:
@@ -276,6 +277,7 @@ class Transmissibility:
         ValueError
             If this transmissibility is a ratio of responses (no system).
         """
+        full = flag("full", full)
         if self.system is None:
             raise ValueError(
                 f"the {self.name} transmissibility is a ratio of two responses, not one transfer "

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .._checks import positive
 from ..model.core import Model
 from ..model.shipped import flexible_model, rigid_counterpart
 
@@ -177,6 +178,7 @@ def stiffness_sweep(factors=_FACTORS, occupant="pilot", model: Model | None = No
     """
     from .randomrunway import two_track_rms
 
+    tolerance = positive("tolerance", tolerance, "-")
     model = flexible_model() if model is None else model
     desc = model.description
     seat = model.topology.occupant(occupant).seat + "_ddot"

@@ -30,7 +30,7 @@ import control
 import numpy as np
 import scipy.signal
 
-from .._checks import check_speed, frequencies, positive, uniform_grid
+from .._checks import check_speed, flag, frequencies, positive, uniform_grid
 from .._limits import check_samples, check_step, fastest_mode
 from ..algorithms.fastresponse import modal_forced_response, modal_frequency_response
 from ..algorithms.signals import subsystem
@@ -596,6 +596,7 @@ def taxi(model: Model, profile, speed, t=None, tracks=1, extend=False) -> contro
     ...       f"{np.abs(res.outputs[res.output_labels.index('y_h_ddot')]).max():.2f} m/s^2")
     3.0 s, peak head acceleration 24.96 m/s^2
     """
+    extend = flag("extend", extend)
     given = t is not None
     plant, t, U = _taxi_setup(model, profile, speed, t, tracks, extend)
     if given:
@@ -641,6 +642,7 @@ def taxi_inputs(model: Model, profile, speed, t=None, tracks=1, extend=False):
            [0.  , 0.  , 0.  , 0.01],
            [0.  , 0.  , 0.  , 0.01]])
     """
+    extend = flag("extend", extend)
     _, t, U = _taxi_setup(model, profile, speed, t, tracks, extend)
     return t, U
 
@@ -729,6 +731,7 @@ def landing_impact(model: Model, sink_rate, t, damping=True) -> control.TimeResp
     >>> print(f"max nose gear compression {res.outputs[res.output_labels.index('stroke_n')].max():.3f} m")
     max nose gear compression 0.058 m
     """
+    damping = flag("damping", damping)
     vs = positive("sink_rate (positive down)", sink_rate, "m/s")
     t = _time(t)
     if t[0] != 0:

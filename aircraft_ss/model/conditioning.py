@@ -8,6 +8,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from .._checks import flag
 from ..exceptions import ModelError
 
 if TYPE_CHECKING:
@@ -290,6 +291,7 @@ def eigenvalue_resolution(w2: np.ndarray, inverse: bool = False) -> np.ndarray:
     >>> float(eigenvalue_resolution(np.array([[1.0, 1e16]]), inverse=True)[0]) < 1e-6
     True
     """
+    inverse = flag("inverse", inverse)
     w2 = np.asarray(w2, dtype=float)
     n = w2.shape[1]
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):

@@ -7,6 +7,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from .._checks import flag
 from ..exceptions import ModelError
 from .assembly import Assembly, assemble
 from .conditioning import _check_not_free
@@ -276,6 +277,7 @@ class Model:
         >>> sens.absolute.shape[0]
         11
         """
+        include_damping = flag("include_damping", include_damping)
         from .sensitivity import frequency_sensitivities
 
         if damping is not None:
@@ -324,6 +326,7 @@ class Model:
         >>> sys.nstates, sys.input_labels
         (18, ['r_n', 'r_l', 'r_r', 'u_n', 'u_l', 'u_r'])
         """
+        damping = flag("damping", damping)
         from .statespace import to_statespace
 
         return to_statespace(self, damping=damping, name=name, realization=realization)

@@ -28,6 +28,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from .._checks import flag
 from ..exceptions import ModelError
 
 if TYPE_CHECKING:
@@ -246,6 +247,8 @@ class SensitivityResult:
             positions of ``l_t``, merged by :meth:`by_symbol`), on a
             symmetric diverging colour scale with a colour bar.
         """
+        normalised = flag("normalised", normalised)
+        skip_zero = flag("skip_zero", skip_zero)
         import matplotlib.pyplot as plt
 
         from ..plotting import control_plot
@@ -421,6 +424,7 @@ def frequency_sensitivities(model, include_damping: bool = False, *, damping=Non
     >>> print(name, round(value, 2))
     k_uh 0.47
     """
+    include_damping = flag("include_damping", include_damping)
     if damping is not None:
         warnings.warn("frequency_sensitivities: damping is deprecated, use include_damping",
                       DeprecationWarning, stacklevel=2)

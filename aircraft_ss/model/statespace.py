@@ -429,6 +429,7 @@ def realization_transform(model: Model, realization: str = "scaled",
     >>> modal.state_labels[3:5]              # the roll mode, a complex pair
     ['mode4_phi_1.64Hz_re', 'mode4_phi_1.64Hz_im']
     """
+    damping = flag("damping", damping)
     if realization == "physical":
         return np.eye(2 * model.n)
     n = model.n

@@ -435,6 +435,16 @@ def compare_nonlinear(plant: GroundPlant, designs, profile, speed, duration, dt=
     from ..algorithms.fastresponse import modal_forced_response
     from .scenarios import taxi_run
 
+    designs = list(designs) if not hasattr(designs, "closed_loop") else [designs]
+    if not designs:
+        raise ValueError("compare_nonlinear: designs is empty; give at least one ActiveDesign")
+    names = [getattr(d, "name", None) for d in designs]
+    for i, name in enumerate(names):
+        if name in names[:i] or name == "passive":
+            raise ValueError(f"designs[{i}]: the name {name!r} is "
+                             + ("reserved for the passive plant" if name == "passive" else
+                                f"that of designs[{names.index(name)}] already")
+                             + "; give each design its own name (name=... of the design function)")
     model = plant.model
     seat = f"{model.topology.occupant().seat}_ddot"
     passive = taxi_run(plant, profile, speed, duration=duration, dt=dt, method=method)

@@ -7,6 +7,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from .._checks import positive
 from ..exceptions import ModelError
 from .scenarios import landing_run, taxi_runs
 
@@ -148,6 +149,7 @@ def compare_bumps(plant: GroundPlant, heights, speed=20.0, length=5.0, dt=5e-4,
     from ..excitation.inputs import taxi as linear_taxi
     from ..excitation.profiles import one_minus_cosine
 
+    tolerance = positive("tolerance", tolerance, "-")
     heights = np.atleast_1d(np.asarray(heights, dtype=float))
     total = length + 25.0
     bumps = [one_minus_cosine(h, length, total_length=total) for h in heights]
@@ -197,6 +199,7 @@ def compare_landings(plant: GroundPlant, sink_rates, duration=1.0, dt=2.5e-4,
     """
     from ..excitation.inputs import landing_impact
 
+    tolerance = positive("tolerance", tolerance, "-")
     rates = np.atleast_1d(np.asarray(sink_rates, dtype=float))
     model = plant.model
     if any(g.actuator is None for g in plant.gears):

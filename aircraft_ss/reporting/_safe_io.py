@@ -30,6 +30,8 @@ import os
 import stat
 from pathlib import Path
 
+from .._checks import flag
+
 __all__ = ["UnsafeWriteError", "check_directory", "DirectoryHandle", "write_file"]
 
 
@@ -68,6 +70,8 @@ def check_directory(path: Path, create: bool = False, allow_symlink: bool = Fals
         If ``path`` is a symlink, exists and is not a directory, is missing
         (without ``create``), or cannot be created.
     """
+    create = flag("create", create)
+    allow_symlink = flag("allow_symlink", allow_symlink)
     st = _lstat(path)
     if st is not None and stat.S_ISLNK(st.st_mode):
         if not allow_symlink:
@@ -103,6 +107,7 @@ class DirectoryHandle:
     """
 
     def __init__(self, path: Path, follow: bool = False):
+        follow = flag("follow", follow)
         self.path = Path(path)
         flags = os.O_RDONLY | getattr(os, "O_DIRECTORY", 0)
         if not follow:
@@ -232,6 +237,7 @@ def write_file(path, data: bytes | str, overwrite: bool = False) -> Path:
     >>> write_file(d / "a.txt", "hello").read_text()
     'hello'
     """
+    overwrite = flag("overwrite", overwrite)
     path = Path(path)
     if path.name in ("", ".", ".."):
         raise UnsafeWriteError(f"{path} is a directory, not a file name")

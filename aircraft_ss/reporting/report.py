@@ -45,6 +45,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .._checks import flag
 from .._version import __version__
 from ..model.core import Model
 from ..model.shipped import paper_model, paper_results
@@ -188,6 +189,7 @@ class _Writer:
         return name
 
     def close(self, complete: bool = True) -> None:
+        complete = flag("complete", complete)
         try:
             self._manifest(complete=complete)
         finally:
@@ -648,6 +650,7 @@ def write_report(out, force: bool = False, progress: Callable[[str], None] | Non
         regular file, or exists and was not written by a report. Nothing is
         written then.
     """
+    force = flag("force", force)
     import matplotlib
 
     if not isinstance(force, (bool, np.bool_)):
