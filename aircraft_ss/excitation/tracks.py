@@ -76,11 +76,42 @@ def isotropic_coherence(n, separation, waviness=2.0) -> np.ndarray:
     z = 2 * np.pi * n * d
     out = np.ones_like(z)
     pos = z > 0
-    zp = z[pos]
-    with np.errstate(over="ignore", invalid="ignore"):
-        val = 2 ** (1 - nu) / special.gamma(nu) * zp**nu * special.kv(nu, zp)
-    out[pos] = np.nan_to_num(val, nan=0.0)
+    out[pos] = np.clip(np.exp(_log_matern(nu, z[pos])), 0.0, 1.0)
     return out
+
+
+def _log_kv(nu: float, z: np.ndarray) -> np.ndarray:
+    """``log K_nu(z)`` for z > 0 without overflow, by the upward recurrence from order < 1.
+
+    ``K_{mu+1} = K_{mu-1} + (2 mu / z) K_mu`` is stable upwards (K grows with
+    the order); it runs on the logarithms of the ratios ``r_mu = K_{mu+1} / K_mu``
+    (``r_mu = 1 / r_{mu-1} + 2 mu / z``) and adds them, from the scaled ``kve``
+    of the fractional order and the next: nothing overflows at any order or
+    argument (where ``gamma(nu) * kv(nu, z)`` overflowed beyond about nu = 170).
+    """
+    m = int(math.floor(nu))
+    mu0 = nu - m
+    with np.errstate(divide="ignore", over="ignore"):
+        log_k0 = np.log(special.kve(mu0, z)) - z
+        log_k1 = np.log(special.kve(mu0 + 1, z)) - z
+    tiny = ~np.isfinite(log_k1) | ~np.isfinite(log_k0)
+    if tiny.any():                 # z so small that K overflows: the leading small-z terms
+        zt = z[tiny]
+        log_k0[tiny] = (np.log(-np.log(zt / 2) - np.euler_gamma) if mu0 == 0
+                        else math.lgamma(mu0) + (mu0 - 1) * math.log(2) - mu0 * np.log(zt))
+        log_k1[tiny] = math.lgamma(mu0 + 1) + mu0 * math.log(2) - (mu0 + 1) * np.log(zt)
+    if m == 0:
+        return log_k0
+    log_k, log_r, log_z = log_k0.copy(), log_k1 - log_k0, np.log(z)
+    for j in range(m):
+        log_k += log_r
+        log_r = np.logaddexp(-log_r, math.log(2.0 * (mu0 + j + 1)) - log_z)
+    return log_k
+
+
+def _log_matern(nu: float, z: np.ndarray) -> np.ndarray:
+    """``log(2^(1-nu) / Gamma(nu) z^nu K_nu(z))``, the log of the isotropic coherence."""
+    return ((1 - nu) * math.log(2) - special.gammaln(nu) + nu * np.log(z) + _log_kv(nu, z))
 
 
 def track_coherence(coherence, n, separation) -> np.ndarray:

@@ -93,3 +93,48 @@ def test_bad_coherence_and_separation(model):
         two_track_rms(model, "C", 10.0, coherence="wavy")
     with pytest.raises(ValueError, match="separation"):
         isotropic_coherence(0.1, -1.0)
+
+
+# -- the coherence at any waviness without overflow (issue 25) -----------------------------
+
+
+def _half_integer_reference(m, z):
+    """2^(1-nu)/Gamma(nu) z^nu K_nu(z) for nu = m + 1/2 from the finite sum of K_{m+1/2}, in logs."""
+    nu = m + 0.5
+    k = np.arange(m + 1)
+    out = []
+    for zi in np.atleast_1d(z):
+        terms = (special.gammaln(m + k + 1) - special.gammaln(k + 1) - special.gammaln(m - k + 1)
+                 - k * np.log(2 * zi))
+        log_k = 0.5 * np.log(np.pi / (2 * zi)) - zi + special.logsumexp(terms)
+        out.append(np.exp((1 - nu) * np.log(2) - special.gammaln(nu) + nu * np.log(zi) + log_k))
+    return np.array(out)
+
+
+@pytest.mark.parametrize("m", [0, 1, 2, 7, 60, 200, 400])
+def test_coherence_matches_the_half_integer_closed_form_at_every_order(m):
+    z = np.array([1e-6, 1e-3, 0.1, 1.0, 5.0, 30.0, 120.0, 700.0])
+    got = isotropic_coherence(z / (2 * np.pi), 1.0, waviness=2 * m + 1)
+    ref = _half_integer_reference(m, z)
+    assert np.all(np.isfinite(got)) and np.all((got >= 0) & (got <= 1))
+    np.testing.assert_allclose(got, ref, rtol=1e-10, atol=1e-300)
+
+
+@pytest.mark.parametrize("w", [3.0, 40.0, 400.0, 4000.0])
+def test_coherence_limits_at_small_and_large_separation(w):
+    nu = w / 2
+    z = np.array([0.3, 1.0]) * 0.01 * np.sqrt(nu)
+    # 1 - z^2 / (4 (nu - 1)) for nu > 1 (the series of z^nu K_nu(z); next term z^3 at nu = 1.5);
+    # the log form rounds to about 1e-11 of 1 at nu = 2000
+    got = isotropic_coherence(z / (2 * np.pi), 1.0, waviness=w)
+    np.testing.assert_allclose(1 - got, z ** 2 / (4 * (nu - 1)), rtol=2e-2)
+    far = isotropic_coherence(np.array([1e3, 1e5]), 10.0, waviness=w)
+    assert np.all(far >= 0) and far[-1] < 1e-300
+    curve = isotropic_coherence(np.linspace(0, 10, 200), 3.0, waviness=w)
+    assert np.all(np.diff(curve) <= 1e-15)                       # decreasing with n
+
+
+def test_the_smooth_surface_is_coherent_where_the_gamma_function_overflowed():
+    # issue 25: waviness 400 gave 0 (Gamma(200) overflows and nan_to_num hid it)
+    expected = 1 - (2 * np.pi * 0.003) ** 2 / 796
+    assert isotropic_coherence(0.001, 3.0, waviness=400.0) == pytest.approx(expected, rel=1e-9)
