@@ -154,6 +154,47 @@ def parse_description(text: str, source: str = "<string>") -> Description:
     return _build(data, source)
 
 
+#: Largest model description file read (bytes): 16 MiB, some hundred times a
+#: 1,000-node beam written out node by node.
+MAX_DESCRIPTION_BYTES = 16 * 2 ** 20
+
+
+def _read_regular_file(path: Path) -> bytes:
+    """The bytes of a regular file of at most :data:`MAX_DESCRIPTION_BYTES`.
+
+    Opened without blocking and checked on the open descriptor, so a FIFO, a
+    device (``/dev/zero``) or a directory is refused without reading it,
+    whatever the name was when it was looked up.
+    """
+    import os
+    import stat
+
+    flags = os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_NOCTTY", 0)
+    fd = os.open(path, flags)
+    try:
+        st = os.fstat(fd)
+        if not stat.S_ISREG(st.st_mode):
+            kind = ("a FIFO" if stat.S_ISFIFO(st.st_mode) else "a directory" if stat.S_ISDIR(st.st_mode)
+                    else "a device" if stat.S_ISCHR(st.st_mode) or stat.S_ISBLK(st.st_mode)
+                    else "a socket" if stat.S_ISSOCK(st.st_mode) else "not a regular file")
+            raise ModelError(f"{path}: is {kind}; a model description must be a regular file")
+        if st.st_size > MAX_DESCRIPTION_BYTES:
+            raise ModelError(f"{path}: {st.st_size} bytes, larger than a model description may be "
+                             f"({MAX_DESCRIPTION_BYTES} bytes, MAX_DESCRIPTION_BYTES)")
+        chunks, size = [], 0
+        while size <= MAX_DESCRIPTION_BYTES:
+            chunk = os.read(fd, 1 << 20)
+            if not chunk:
+                break
+            chunks.append(chunk)
+            size += len(chunk)
+        if size > MAX_DESCRIPTION_BYTES:
+            raise ModelError(f"{path}: grew beyond {MAX_DESCRIPTION_BYTES} bytes while read")
+        return b"".join(chunks)
+    finally:
+        os.close(fd)
+
+
 def read_description(path: str | Path) -> Description:
     """Read and validate a model description file (TOML).
 
@@ -175,7 +216,7 @@ def read_description(path: str | Path) -> Description:
         raise ModelError(f"the model description path must be a non-empty file name, got {path!r}")
     path = Path(path)
     try:
-        text = path.read_text(encoding="utf-8")
+        text = _read_regular_file(path).decode("utf-8")
     except UnicodeDecodeError as exc:
         raise ModelError(f"{path}: not UTF-8 text (byte {exc.start}: {exc.object[exc.start:exc.start + 1]!r}); "
                          f"save the description as UTF-8") from None

@@ -14,6 +14,49 @@ from ..exceptions import ModelError
 from ..model.shipped import load_model, paper_model, paper_results
 from ..model.variants import VARIANTS
 
+#: Fastest ground speed a command accepts (m/s): the speed of sound at sea level
+#: in the ISO standard atmosphere (ISO 2533:1975), 340.294 m/s; a taxi run is
+#: far slower.
+MAX_SPEED = 340.294
+
+
+def check_args(args) -> str | None:
+    """The first empty or absurd option value of a parsed command line, as a message (or None).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line (see :func:`build_parser`).
+
+    Returns
+    -------
+    str or None
+        ``"--occupant: empty name; ..."`` for the first bad value, None when
+        every value is usable.
+
+    Examples
+    --------
+    >>> check_args(argparse.Namespace(occupant="", model=None))
+    "--occupant: empty value ''; leave --occupant out for every occupant"
+    >>> check_args(argparse.Namespace(speed=1e4)) is None
+    False
+    """
+    import math
+
+    leave_out = {"model": "leave --model out for the paper model",
+                 "occupant": "leave --occupant out for every occupant",
+                 "out": "give a file or directory name"}
+    for key, advice in leave_out.items():
+        value = getattr(args, key, None)
+        if value is not None and (not value.strip() or value != value.strip() or "\0" in value):
+            return f"--{key}: empty value {value!r}; {advice}" if not value.strip() else (
+                f"--{key}: {value!r} has leading or trailing spaces or a NUL byte")
+    speed = getattr(args, "speed", None)
+    if speed is not None and not (math.isfinite(speed) and 0 < speed <= MAX_SPEED):
+        return (f"--speed: {speed!r} m/s is not a ground speed (give a finite speed > 0 and at "
+                f"most {MAX_SPEED:g} m/s, the speed of sound at sea level)")
+    return None
+
 
 def _model(args):
     if getattr(args, "model", None) is not None:
@@ -92,7 +135,7 @@ def cmd_errata(args) -> int:
     from .errata import errata_markdown
 
     text = errata_markdown()
-    if args.out:
+    if args.out is not None:
         _safe_write(Path(args.out), text, args.force)
         print(f"wrote {args.out}")
     else:
@@ -119,7 +162,7 @@ def cmd_report(args) -> int:
         print(f"aircraft-ss report: {line}", file=sys.stderr, flush=True)
 
     progress = None if args.quiet else progress
-    if getattr(args, "model", None):
+    if getattr(args, "model", None) is not None:
         index = write_report(args.out, force=args.force, model=load_model(args.model, "full"),
                              progress=progress)
         print(f"wrote the report on {args.model}: {index}")
@@ -160,9 +203,9 @@ def cmd_comfort(args) -> int:
     """
     from ..comfort.verdict import comfort_verdict
 
-    model = load_model(args.model, "full") if getattr(args, "model", None) else paper_model()
+    model = load_model(args.model, "full") if getattr(args, "model", None) is not None else paper_model()
     name = getattr(args, "occupant", None)
-    names = [model.topology.occupant(name).name] if name else [
+    names = [model.topology.occupant(name).name] if name is not None else [
         o.name for o in model.topology.occupants] or [None]
     verdicts = [comfort_verdict(model, args.roughness_class, args.speed,
                                 getattr(args, "weighting", "Wk"), occupant=o) for o in names]
@@ -314,6 +357,10 @@ def main(argv=None) -> int:
     """
     parser = build_parser()
     args = parser.parse_args(argv)
+    problem = check_args(args)
+    if problem is not None:
+        print(f"aircraft-ss {args.command}: error: {problem}", file=sys.stderr)
+        return 2
     if args.debug:
         return args.func(args)
     try:
