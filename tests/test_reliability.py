@@ -429,3 +429,50 @@ def test_compare_nonlinear_refuses_two_designs_of_one_name():
     bump = profiles.one_minus_cosine(0.01, 5.0, total_length=30.0)
     with pytest.raises(ValueError, match=r"designs\[1\]: the name 'lqr' is that of designs\[0\]"):
         compare_nonlinear(GroundPlant(model), [a, b], bump, 10.0, 1.0)
+
+
+# -- the command line: special files, empty and absurd values (issue 25) --------------------
+
+
+@pytest.mark.parametrize("argv, match", [
+    (["comfort", "--occupant", ""], r"--occupant: empty value ''; leave --occupant out"),
+    (["comfort", "--model", ""], r"--model: empty value ''"),
+    (["report", "--out", "x", "--model", ""], r"--model: empty value ''"),
+    (["errata", "--out", ""], r"--out: empty value ''"),
+    (["modes", "--model", " "], r"--model: empty value ' '"),
+    (["comfort", "--speed", "1e300"], r"--speed: 1e\+300 m/s is not a ground speed"),
+    (["comfort", "--speed", "nan"], r"--speed: nan m/s is not a ground speed"),
+    (["comfort", "--speed", "0"], r"--speed: 0.0 m/s is not a ground speed"),
+])
+def test_empty_or_absurd_flag_values_are_one_line_and_status_2(argv, match, capsys, tmp_path, monkeypatch):
+    import re
+
+    monkeypatch.chdir(tmp_path)
+    assert main(argv) == 2
+    out, err = capsys.readouterr()
+    assert out == "" and err.count("\n") == 1 and re.search(match, err), err
+    assert not any(tmp_path.iterdir())                    # nothing written
+
+
+@pytest.mark.parametrize("kind", ["fifo", "device", "directory"])
+def test_special_files_are_never_opened_as_models(kind, tmp_path, capsys):
+    import os
+
+    if kind == "fifo":
+        path = tmp_path / "model.toml"
+        os.mkfifo(path)                                    # reading it would block for ever
+    else:
+        path = "/dev/zero" if kind == "device" else str(tmp_path)
+    assert main(["modes", "--model", str(path)]) == 2
+    err = capsys.readouterr().err
+    assert f"is a {'FIFO' if kind == 'fifo' else kind}; a model description must be a regular file" in err
+
+
+def test_a_model_file_beyond_the_size_limit_is_refused(tmp_path, monkeypatch):
+    from aircraft_ss.model import reader
+
+    path = tmp_path / "big.toml"
+    path.write_text(_paper_text() + "#" * 2000, encoding="utf-8")
+    monkeypatch.setattr(reader, "MAX_DESCRIPTION_BYTES", 1000)
+    with pytest.raises(ModelError, match=r"big.toml: \d+ bytes, larger than a model description"):
+        read_description(path)
