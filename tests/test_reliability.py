@@ -476,3 +476,50 @@ def test_a_model_file_beyond_the_size_limit_is_refused(tmp_path, monkeypatch):
     monkeypatch.setattr(reader, "MAX_DESCRIPTION_BYTES", 1000)
     with pytest.raises(ModelError, match=r"big.toml: \d+ bytes, larger than a model description"):
         read_description(path)
+
+
+# -- older layers (issue 25) -----------------------------------------------------------------
+
+
+def test_one_parameter_set_twice_by_two_names_is_refused():
+    model = paper_model()
+    path = model.description.resolve("k_fs")[0]
+    with pytest.raises(ModelError, match=rf"{path} is set twice, as 'k_fs' and as '{path}'"):
+        model.with_values(k_fs=31e3, **{path: 32e3})
+    assert model.with_values(k_fs=31e3).description.value(path) == 31e3
+
+
+def test_lqr_with_only_a_force_weight_is_the_zero_gain():
+    import control
+
+    from aircraft_ss.active import lqr_design
+    from aircraft_ss.active.designs import DEFAULT_WEIGHTS
+
+    weights = {k: 0.0 for k in DEFAULT_WEIGHTS} | {"force": 1.0}
+    d = lqr_design(paper_model(), **weights)
+    assert d.stable and not np.any(d.gain)
+    # the zero gain is optimal: any other gain adds a positive force cost on a stable plant
+    K, _, _ = control.lqr(np.array([[-1.0]]), np.array([[1.0]]), np.array([[0.0]]), np.array([[1.0]]))
+    assert abs(K[0, 0]) < 1e-12
+
+
+@pytest.mark.parametrize("bad", [None, "paper.toml", 5])
+def test_model_of_something_that_is_not_a_description_is_named(bad):
+    with pytest.raises(ModelError, match=rf"Model needs a Description .* got {type(bad).__name__}"):
+        Model(bad)
+
+
+@pytest.mark.parametrize("height, match", [(["0.1", "0.2", "0.3"], r"height\[0\] = '0.1' is not a number"),
+                                           ([0.0, None, 0.1], r"height\[1\] = None is not a number"),
+                                           ("0 0 0", r"height must be an array of numbers")])
+def test_profile_heights_must_be_numbers(height, match):
+    from aircraft_ss.excitation.profiles import Profile
+
+    with pytest.raises(ValueError, match=match):
+        Profile([0.0, 1.0, 2.0], height)
+
+
+@pytest.mark.parametrize("ref", [[1.0, 2.0], list(range(12)), "abc"])
+def test_a_reference_table_of_the_wrong_length_is_named(ref):
+    with pytest.raises(ValueError, match=r"reference_hz .*one (frequency|per mode)"):
+        paper_model().modes().table(ref)

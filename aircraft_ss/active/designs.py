@@ -554,6 +554,14 @@ def _lqr_gain(plant: ActivePlant, cost: LQRCost) -> np.ndarray:
     w = {k: v for k, v in cost.weights.items() if isinstance(v, (int, float)) and v > 0}
     spread = (f"weights from {min(w, key=w.get)}={min(w.values()):.3g} to "
               f"{max(w, key=w.get)}={max(w.values()):.3g}") if w else "these weights"
+    if not np.any(cost.Q) and not np.any(cost.N):
+        # only the force is weighted: u = 0 minimises the integral of u^T R u, and S = 0
+        # solves the Riccati equation exactly, stabilising where the plant is stable
+        if np.linalg.eigvals(A).real.max() < 0:
+            return np.zeros((B.shape[1], A.shape[0]))
+        raise ValueError("only the actuator force is weighted (every state weight is 0): the "
+                         "optimum is no control, which does not stabilise this plant; weight a "
+                         "response (seat, head, bounce, ...) as well")
     try:
         K, _, _ = _solvers.lqr(A, B, cost.Q, cost.R, cost.N, "weights")
     except ValueError as exc:

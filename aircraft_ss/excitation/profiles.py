@@ -95,6 +95,17 @@ class Profile:
     name: str = "profile"
 
     def __post_init__(self):
+        for key, unit in (("distance", "m"), ("height", "m")):
+            raw = getattr(self, key)
+            if isinstance(raw, (str, bytes)):
+                raise ValueError(f"{key} must be an array of numbers ({unit}), got a string {raw!r}")
+            if isinstance(raw, np.ndarray) and raw.dtype.kind in "iuf":
+                continue                                   # numbers already
+            flat = np.asarray(raw, dtype=object).ravel()
+            for i, v in enumerate(flat):
+                if isinstance(v, (str, bytes, bool, np.bool_)) or v is None:
+                    raise ValueError(f"{key}[{i}] = {v!r} is not a number ({unit}); give numbers "
+                                     f"in metres (a file is read by runway.from_csv)")
         d = np.array(self.distance, dtype=float)
         h = np.array(self.height, dtype=float)
         if d.ndim != 1 or h.ndim != 1:

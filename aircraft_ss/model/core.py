@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 from dataclasses import replace
-from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -11,12 +10,10 @@ from .._checks import flag
 from ..exceptions import ModelError
 from .assembly import Assembly, assemble
 from .conditioning import _check_not_free
+from .description import Description
 from .modal import ModalResult, modal_analysis
 from .roles import Topology, topology
 from .statespace import _check_signal_names
-
-if TYPE_CHECKING:
-    from .description import Description
 
 __all__ = ['Model']
 
@@ -66,6 +63,11 @@ class Model:
     """
 
     def __init__(self, description: Description, variant: str = "full"):
+        if not isinstance(description, Description):
+            raise ModelError(
+                f"Model needs a Description (from aircraft_ss.model.read_description or "
+                f"parse_description; or use load_model(path) or paper_model()), got "
+                f"{type(description).__name__}")
         self.description = description
         self.variant = variant
         a: Assembly = assemble(description)

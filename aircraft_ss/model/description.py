@@ -372,11 +372,20 @@ class Description:
             dimension, or one that is not finite and positive (zero allowed
             for damping). The message names the parameter.
         """
+        if not isinstance(values, Mapping):
+            raise ModelError(f"{self.source}: values must be a mapping of parameter names (paths "
+                             f"or symbols) to values, got {type(values).__name__}")
         params = dict(self.parameters)
+        given: dict[str, str] = {}
         for name, value in values.items():
             if not isinstance(name, str):
                 raise ModelError(f"{self.source}: parameter names must be strings, got {name!r}")
             for path in self.resolve(name):
+                if path in given:
+                    raise ModelError(
+                        f"{self.source}: {path} is set twice, as {given[path]!r} and as {name!r}; "
+                        f"give each parameter once")
+                given[path] = name
                 p = params[path]
                 v = _si_value(value, p.dimension, f"{self.source}: {path}")
                 params[path] = replace(p, value=v, text=value if isinstance(value, str)

@@ -103,6 +103,20 @@ class ModalResult:
         -------
         list of dict
         """
+        if reference_hz is not None:
+            if isinstance(reference_hz, (str, bytes)):
+                raise ValueError(f"reference_hz must be {len(self.omega)} frequencies (Hz), one per "
+                                 f"mode, got {reference_hz!r}")
+            try:
+                reference_hz = np.asarray(reference_hz, dtype=float)
+            except (TypeError, ValueError):
+                raise ValueError(f"reference_hz must be {len(self.omega)} frequencies (Hz), one per "
+                                 f"mode, got {reference_hz!r}") from None
+            if reference_hz.shape != self.omega.shape:
+                raise ValueError(f"reference_hz has shape {reference_hz.shape}: it must hold one "
+                                 f"frequency (Hz) per mode, {len(self.omega)} for this model")
+            if not np.isfinite(reference_hz).all():
+                raise ValueError("reference_hz must be finite (Hz)")
         fr = self.energy_fractions
         rows = []
         for j in range(len(self.omega)):
