@@ -26,6 +26,8 @@ from aircraft_ss.algorithms.fastresponse import (  # noqa: E402
     AGREEMENT,
     NEAR_POLE,
     SPREAD,
+    SPREAD_MAX,
+    eigenvalue_spread,
     modal_forced_response,
     modal_frequency_response,
 )
@@ -187,8 +189,11 @@ def test_forced_response_bound_on_the_two_known_hard_cases():
         t = np.arange(1500) * 2 * np.pi / model.modes().omega[-1] / per
         U = np.cumsum(np.random.default_rng(0).standard_normal((1, t.size)), axis=1) * 1e-3
         ref = control.forced_response(sys, t, U, return_x=True)
-        ours = np.asarray(modal_forced_response(sys, t, U).outputs)
+        ours = np.asarray(modal_forced_response(sys, t, U, method="modal").outputs)
         A = np.asarray(sys.A)
+        if eigenvalue_spread(np.linalg.eigvals(A)) > SPREAD_MAX:      # 'auto' switches
+            auto = np.asarray(modal_forced_response(sys, t, U).outputs)
+            np.testing.assert_array_equal(auto, np.asarray(ref.outputs))
         _, Tb = scipy.linalg.matrix_balance(A, permute=True, scale=True, separate=False)
         xb = np.linalg.solve(Tb, np.asarray(ref.states))
         scale = ((np.abs(sys.C) @ np.abs(Tb)).sum(axis=1) * np.abs(xb).max()

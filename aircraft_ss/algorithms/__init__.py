@@ -15,6 +15,8 @@ _EXPORTS = {
     'AGREEMENT': '.fastresponse',
     'NEAR_POLE': '.fastresponse',
     'SPREAD': '.fastresponse',
+    'SPREAD_MAX': '.fastresponse',
+    'eigenvalue_spread': '.fastresponse',
     'ModalForm': '.fastresponse',
     'eigenvector_condition': '.fastresponse',
     'foh_step': '.fastresponse',

@@ -41,6 +41,8 @@ __all__ = [
     "foh_step",
     "modal_frequency_response",
     "modal_forced_response",
+    "eigenvalue_spread",
+    "SPREAD_MAX",
 ]
 
 #: Largest 2-norm condition number of the eigenvector matrix of the balanced
@@ -89,6 +91,13 @@ COND_MAX = 1.0e5
 AGREEMENT = 1.0e-9
 NEAR_POLE = 1.0e4
 SPREAD = 1.0e2
+
+#: Largest eigenvalue spread ``max|lam| / min|lam|`` of ``A`` for which
+#: :func:`modal_forced_response` with ``method='auto'`` keeps the modal route:
+#: up to it the spread term of the agreement, ``SPREAD eps max|lam| / min|lam|``,
+#: is at most :data:`AGREEMENT` (the promise is then 2e-9 of each output's
+#: normwise scale); beyond it ``'auto'`` calls ``control.forced_response``.
+SPREAD_MAX = AGREEMENT / (SPREAD * float(np.finfo(float).eps))
 
 
 
@@ -706,6 +715,29 @@ def _modal_simulation(mf, B, C, D, h, U, x0):
     return X, Y
 
 
+def eigenvalue_spread(lam) -> float:
+    """``max|lam| / min|lam|`` of the eigenvalues (-); 1 for none, inf with a zero one.
+
+    Parameters
+    ----------
+    lam : array_like of complex
+        Eigenvalues (1/s).
+
+    Returns
+    -------
+    float
+
+    Examples
+    --------
+    >>> eigenvalue_spread([-0.01, -1e5])
+    10000000.0
+    """
+    a = np.abs(np.asarray(lam, dtype=complex))
+    if a.size == 0:
+        return 1.0
+    return float(a.max() / a.min()) if a.min() > 0 else math.inf
+
+
 def modal_forced_response(sys, T, U=0.0, X0=0.0, *, return_x=None,
                           squeeze=None, method="auto", cond_max=COND_MAX):
     r"""Forced response of a continuous-time plant by exact modal recursion.
@@ -741,7 +773,10 @@ def modal_forced_response(sys, T, U=0.0, X0=0.0, *, return_x=None,
     method : {'auto', 'modal', 'control'}, optional
         ``'modal'``: the modal recursion.  ``'control'``: call
         ``control.forced_response``.  ``'auto'`` (default): ``'modal'`` if
-        :func:`eigenvector_condition` is at most `cond_max`, else
+        :func:`eigenvector_condition` is at most `cond_max` and the
+        eigenvalue spread ``max|lam| / min|lam|`` of ``A`` at most
+        :data:`SPREAD_MAX` (4.5e4: beyond it the rounding of the slowest
+        modes beside the fastest exceeds :data:`AGREEMENT`), else
         ``'control'``.
     cond_max : float, optional
         Condition-number threshold (dimensionless) for ``'auto'``; default
@@ -830,7 +865,8 @@ def modal_forced_response(sys, T, U=0.0, X0=0.0, *, return_x=None,
         return_x = control.config.defaults["forced_response.return_x"]
 
     mf = ModalForm(A)
-    use_modal = method == "modal" or (method == "auto" and mf.cond <= cond_max)
+    use_modal = method == "modal" or (method == "auto" and mf.cond <= cond_max
+                                      and eigenvalue_spread(mf.lam) <= SPREAD_MAX)
     if not use_modal:
         return control.forced_response(
             sys, t, u if m > 1 else u[0], x0, return_states=return_x,

@@ -585,3 +585,23 @@ def test_paper_plant_matches_control():
     assert rel_err(ours.outputs, ref.outputs) < RTOL
     assert rel_err(ours.states, ref.states) < RTOL
     assert ours.output_labels == ref.output_labels
+
+
+def test_auto_switches_to_python_control_beyond_the_eigenvalue_spread_it_resolves():
+    # one overdamped body with poles at -0.01 and -1e5 1/s (the documented hard case): the
+    # modal route loses about 1.8e-8 of its state, beyond AGREEMENT; 'auto' must not use it
+    import control
+
+    from aircraft_ss.algorithms.fastresponse import SPREAD_MAX, eigenvalue_spread, modal_forced_response
+
+    A = np.array([[0.0, 1.0], [-1e3, -1e5 - 0.01]])
+    sys = control.ss(A, [[0.0], [1e3]], [[1.0, 0.0]], [[0.0]])
+    assert eigenvalue_spread(np.linalg.eigvals(A)) > SPREAD_MAX
+    t = np.arange(2000) * 1e-5
+    U = np.cumsum(np.random.default_rng(1).standard_normal(t.size)) * 1e-3
+    ref = np.asarray(control.forced_response(sys, t, U).outputs)
+    np.testing.assert_array_equal(np.asarray(modal_forced_response(sys, t, U).outputs), ref)
+    # and within the spread the modal route is kept (the paper model)
+    from aircraft_ss import paper_model
+
+    assert eigenvalue_spread(paper_model().to_statespace().poles()) < SPREAD_MAX
