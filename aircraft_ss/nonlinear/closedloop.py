@@ -16,7 +16,6 @@ passive nonlinear aircraft and beside the linear closed loop's prediction.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -27,7 +26,7 @@ from ..exceptions import ModelError
 from .groundrun import GroundRun, ground_runs
 from .integrators import METHODS
 from .plant import RK4_LIMIT, GroundPlant
-from .scenarios import runway_inputs
+from .scenarios import _ground_profiles, check_resolution, run_steps, runway_inputs
 
 __all__ = ["ActuatorLimits", "ClosedLoopRun", "NonlinearComparison", "closed_loop_run", "compare_nonlinear"]
 
@@ -200,13 +199,13 @@ def closed_loop_run(plant: GroundPlant, design, profile, speed, duration, dt=1e-
         return _closed_loop_etd(plant, design, profile, V, T, dt, limits, method)
     if method != "rk4":
         raise ValueError(f"method must be one of {', '.join(map(repr, METHODS))}, got {method!r}")
-    dt = plant.check_step(dt)
+    dt, N = run_steps(plant, T, dt, "rk4")
+    check_resolution(_ground_profiles(plant, profile, 1)[1], V, dt)
     lam = max(np.abs(np.linalg.eigvals(design.closed_loop.A)).max(initial=0.0), 1.0 / limits.lag)
     if dt * lam > RK4_LIMIT:
         raise ValueError(f"dt = {dt:g} s is too coarse for the closed loop of {design.name!r} "
                          f"(|lambda| = {lam:.4g} 1/s); use dt <= {RK4_LIMIT / lam:.3g} s")
     n, na = model.n, len(model.actuators)
-    N = max(int(math.ceil(T / dt - 1e-9)), 1)
     th = np.arange(2 * N + 1) * dt / 2
     R, RDtrue = runway_inputs(plant, profile, V * th, V)
     RD = (R[2::2] - R[:-2:2]) / dt
@@ -257,9 +256,9 @@ def _closed_loop_etd(plant: GroundPlant, design, profile, V, T, dt, limits, meth
     from .integrators import etd_matrices, remainder_function
 
     model = plant.model
-    dt = plant.check_step(dt, "etdrk4")
+    dt, N = run_steps(plant, T, dt, "etdrk4")
+    check_resolution(_ground_profiles(plant, profile, 1)[1], V, dt)
     n, na, g = model.n, len(model.actuators), len(plant.laws)
-    N = max(int(math.ceil(T / dt - 1e-9)), 1)
     th = np.arange(2 * N + 1) * dt / 2
     R, RDtrue = runway_inputs(plant, profile, V * th, V)
     R = R[:, None]

@@ -197,6 +197,37 @@ class GroundRun:
         return control_plot([lines], [[ax]], ax.figure, legend)
 
 
+def check_gear_limits(plant: GroundPlant, t, s, stroke) -> None:
+    """Refuse runs that drive a strut a whole stroke through one of its stops.
+
+    Parameters
+    ----------
+    plant : GroundPlant
+    t : ndarray, shape (N,)
+        Times (s).
+    s : ndarray, shape (N, B, n_gears)
+        Strut compressions (m), positive in compression.
+    stroke : ndarray, shape (B, n_gears)
+        Usable strokes (m).
+
+    Raises
+    ------
+    ValueError
+        Where a compression exceeds twice the usable stroke, or an extension
+        exceeds one stroke: the stop has been penetrated by a whole stroke,
+        a load no landing gear carries (a 300 m bump gave 7.9e46 kN), and
+        the laws (penalty stops) no longer describe the gear.
+    """
+    over = (s > 2 * stroke[None]) | (s < -stroke[None])
+    if over.any():
+        k, b, g = (int(i) for i in np.argwhere(over)[0])
+        raise ValueError(
+            f"gear {plant.gears[g].name!r} (run {b}) is driven {s[k, b, g]:.3g} m at t = {t[k]:.4g} s, "
+            f"a whole stroke ({stroke[b, g]:.3g} m) through its stop: beyond what a landing gear "
+            f"survives, where its laws no longer hold; the runway feature or the sink rate is "
+            f"too large for this gear")
+
+
 def ground_runs(plant: GroundPlant, kind, t, Y, R, RD, lift, U=None) -> list[GroundRun]:
     """The :class:`GroundRun` of each run of a batch, from its states at the full steps.
 
@@ -227,6 +258,7 @@ def ground_runs(plant: GroundPlant, kind, t, Y, R, RD, lift, U=None) -> list[Gro
     pv = plant.model.point_vector(occ.point)
     seat = plant.model.index(occ.seat)
     limit = np.broadcast_to(plant._p["stroke"], (Y.shape[1], len(plant.laws)))
+    check_gear_limits(plant, t, s, limit)
     out = []
     for b in range(Y.shape[1]):
         out.append(GroundRun(kind if isinstance(kind, str) else kind[b], t, tuple(g.name for g in plant.gears),

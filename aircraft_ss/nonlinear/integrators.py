@@ -9,7 +9,8 @@ import numpy as np
 if TYPE_CHECKING:
     from .plant import GroundPlant
 
-__all__ = ['integrate', 'rk4', 'rate_function', 'remainder_function', 'etd_matrices']
+__all__ = ['integrate', 'rk4', 'rate_function', 'remainder_function', 'etd_matrices',
+           'check_inputs', 'check_finite']
 
 
 def rate_function(plant: GroundPlant, R, RD, lift=None, U=None):
@@ -240,12 +241,9 @@ def integrate(plant: GroundPlant, y0, dt, R, lift=None, U=None, method="etdrk4",
     (3001, 1, 22) fuselage up 10.1 mm after 3 s
     """
     dt = plant.check_step(dt, method=method)
-    y0 = np.atleast_2d(np.asarray(y0, dtype=float))
+    y0, R, lift, U = check_inputs(plant, y0, R, lift, U)
     nh = R.shape[0]
-    if R.ndim != 3 or nh % 2 != 1:
-        raise ValueError(f"R must have shape (2N + 1, B, n_ground), got {R.shape}")
     N = (nh - 1) // 2
-    n = plant.model.n
     if engine not in ("auto", "numpy", "numba"):
         raise ValueError(f"engine must be 'auto', 'numpy' or 'numba', got {engine!r}")
     stacked = getattr(plant, "stacked", 0)
@@ -264,7 +262,13 @@ def integrate(plant: GroundPlant, y0, dt, R, lift=None, U=None, method="etdrk4",
             raise ImportError("engine='numba' needs numba (pip install 'aircraft_ss[fast]')")
     RD = (R[2::2] - R[:-2:2]) / dt  # (N, B, n_ground): secant rate of each step
     if kernel is not None:
-        return _compiled_run(kernel, method, plant, y0, dt, R, RD, lift, U)
+        return check_finite(_compiled_run(kernel, method, plant, y0, dt, R, RD, lift, U), dt)
+    with np.errstate(over="ignore", invalid="ignore"):      # a diverging run is named below
+        return check_finite(_integrate_numpy(plant, y0, dt, R, RD, lift, U, method, N), dt)
+
+
+def _integrate_numpy(plant, y0, dt, R, RD, lift, U, method, N):
+    n = plant.model.n
     FT = plant.F.T
     Y0 = np.concatenate([y0[:, :n], y0[:, n:] - R[0] @ FT], axis=-1)
     if method == "etdrk4":
@@ -289,6 +293,93 @@ def integrate(plant: GroundPlant, y0, dt, R, lift=None, U=None, method="etdrk4",
             k4 = rate(Yk + dt * k3, i + 2, k)
             Y[k + 1] = Yk = Yk + h6 * (k1 + 2 * (k2 + k3) + k4)
     Y[:, :, n:] += R[::2] @ FT  # true rates
+    return Y
+
+
+def check_inputs(plant: GroundPlant, y0, R, lift=None, U=None):
+    """``y0``, ``R``, ``lift`` and ``U`` of :func:`integrate` as float arrays, shapes and values checked.
+
+    Parameters
+    ----------
+    plant : GroundPlant
+    y0 : array_like, shape (B, 2n) or (2n,)
+        Initial states (m, rad; m/s, rad/s).
+    R : array_like, shape (2N + 1, B, n_ground)
+        Runway heights (m) at the half steps.
+    lift : array_like, shape (2N + 1, B) or (2N + 1, 1), optional
+        Lift over weight (-).
+    U : array_like, shape (2N + 1, B, n_act), optional
+        Actuator forces (N).
+
+    Returns
+    -------
+    y0, R, lift, U : ndarray or None
+
+    Raises
+    ------
+    ValueError
+        Naming the argument, the shape it has and the shape it needs, or the
+        first entry that is not finite.
+    """
+    n = plant.model.n
+    ng, na = len(plant.model.ground_inputs), len(plant.model.actuators)
+
+    def array(name, value, unit):
+        try:
+            a = np.asarray(value, dtype=float)
+        except (TypeError, ValueError):
+            raise ValueError(f"{name} must be an array of numbers ({unit}), got "
+                             f"{type(value).__name__}") from None
+        bad = np.argwhere(~np.isfinite(a))
+        if bad.size:
+            raise ValueError(f"{name}{[int(i) for i in bad[0]]} = {a[tuple(bad[0])]} is not finite ({unit})")
+        return a
+
+    y0 = np.atleast_2d(array("y0", y0, "m, rad, m/s, rad/s"))
+    if y0.ndim != 2 or y0.shape[1] != 2 * n:
+        raise ValueError(f"y0 must have shape (B, {2 * n}) (displacements then rates of the "
+                         f"{n} DOFs), got {y0.shape}")
+    B = y0.shape[0]
+    R = array("R", R, "m")
+    if R.ndim != 3 or R.shape[0] % 2 != 1 or R.shape[1] not in (1, B) or R.shape[2] != ng:
+        raise ValueError(f"R must have shape (2N + 1, {B}, {ng}) (half steps, runs, ground inputs "
+                         f"{', '.join(plant.model.ground_inputs)}), got {R.shape}")
+    nh = R.shape[0]
+    if lift is not None:
+        lift = array("lift", lift, "-")
+        if lift.ndim != 2 or lift.shape[0] != nh or lift.shape[1] not in (1, B):
+            raise ValueError(f"lift must have shape ({nh}, {B}) (half steps, runs), like R's first "
+                             f"two axes, got {lift.shape}")
+    if U is not None:
+        U = array("U", U, "N")
+        if U.ndim != 3 or U.shape[0] != nh or U.shape[1] not in (1, B) or U.shape[2] != na:
+            raise ValueError(f"U must have shape ({nh}, {B}, {na}) (half steps, runs, actuators "
+                             f"{', '.join(plant.model.actuators) or 'none'}), got {U.shape}")
+    return y0, R, lift, U
+
+
+def check_finite(Y: np.ndarray, dt: float) -> np.ndarray:
+    """``Y``, or a ``FloatingPointError`` naming the first step and run where a state is not finite.
+
+    Parameters
+    ----------
+    Y : ndarray, shape (N + 1, B, 2n)
+        States at the steps.
+    dt : float
+        The step (s).
+
+    Returns
+    -------
+    ndarray
+        ``Y``, unchanged.
+    """
+    finite = np.isfinite(Y).all(axis=2)
+    if not finite.all():
+        k, b = (int(i) for i in np.argwhere(~finite)[0])
+        raise FloatingPointError(
+            f"the run diverged: the states of run {b} are not finite from t = {k * dt:.6g} s "
+            f"(step {k}); the input drives the gear far beyond its laws (a runway feature or "
+            f"sink rate outside what a landing gear survives), or the step is too coarse")
     return Y
 
 

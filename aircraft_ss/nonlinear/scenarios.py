@@ -8,6 +8,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from .._checks import number, positive
+from .._limits import check_samples
 from ..exceptions import ModelError
 from .groundrun import ground_runs
 from .integrators import integrate
@@ -96,13 +97,96 @@ def landing_run(plant: GroundPlant, sink_rate, duration=1.5, dt=2.5e-4, method="
     True
     """
     vs = positive("sink_rate (positive down)", sink_rate, "m/s")
-    T = positive("duration", duration, "s")
-    N = max(int(math.ceil(T / dt - 1e-9)), 1)
+    dt, N = run_steps(plant, duration, dt, method)
     ng = len(plant.model.ground_inputs)
     R = np.zeros((2 * N + 1, 1, ng))
     lift = np.ones((2 * N + 1, 1))
     Y = integrate(plant, airborne_state(plant, vs)[None], dt, R, lift, method=method)
     return ground_runs(plant, f"landing at {vs:g} m/s", np.arange(N + 1) * dt, Y, R[::2], R[::2], lift[::2])[0]
+
+
+def run_steps(plant: GroundPlant, duration, dt, method="etdrk4", what="duration") -> tuple[float, int]:
+    """The checked step (s) and the number of steps of a run, before anything is allocated.
+
+    Parameters
+    ----------
+    plant : GroundPlant
+    duration : float
+        Run length (s), finite and > 0.
+    dt : float
+        Step (s), finite, > 0 and resolving the plant (:meth:`GroundPlant.check_step`).
+    method : str, optional
+        Integration method, for the step check.
+    what : str, optional
+        What sets the duration, for the message (``"duration"``, or the
+        take-off's speeds and acceleration).
+
+    Returns
+    -------
+    dt : float
+        The step (s).
+    N : int
+        Number of steps (-), at least 1.
+
+    Raises
+    ------
+    ValueError
+        If a value is not finite and positive, or the ``2N + 1`` half steps
+        exceed :data:`aircraft_ss._limits.MAX_SAMPLES` (the message names the
+        duration and the step).
+
+    Examples
+    --------
+    >>> from aircraft_ss import paper_model
+    >>> from aircraft_ss.nonlinear import GroundPlant
+    >>> run_steps(GroundPlant(paper_model()), 1.0, 1e-3)
+    (0.001, 1000)
+    """
+    dt = plant.check_step(dt, method)
+    T = positive("duration", duration, "s")
+    check_samples(2 * T / dt + 1, "half steps", f"{what} = {T:g} s at dt = {dt:g} s",
+                  bytes_per_sample=8.0 * (2 * plant.model.n + len(plant.model.ground_inputs)))
+    return dt, max(int(math.ceil(T / dt - 1e-9)), 1)
+
+
+#: Largest distance the aircraft may travel in a half step, in runway samples:
+#: beyond it the half-step heights skip samples of the profile and its bumps.
+SAMPLES_PER_HALF_STEP = 2.0
+
+
+def check_resolution(profiles, speed, dt) -> None:
+    """Refuse a run whose half step ``speed dt / 2`` skips runway samples.
+
+    Parameters
+    ----------
+    profiles : sequence of Profile
+        The runways of the run (both tracks).
+    speed : float
+        Largest ground speed of the run (m/s).
+    dt : float
+        Step (s).
+
+    Raises
+    ------
+    ValueError
+        If the distance of a half step exceeds :data:`SAMPLES_PER_HALF_STEP`
+        times a profile's sampling interval: the heights the integrator takes
+        would step over the profile's features (a 5 m bump at 1e6 m/s is
+        crossed in a fraction of one step). The message gives the largest step.
+
+    Notes
+    -----
+    The tyres are point contacts: a real tyre's footprint (about 0.1 to
+    0.3 m long) filters shorter features, which this check does not model.
+    """
+    for p in profiles:
+        travel = speed * dt / 2
+        if travel > SAMPLES_PER_HALF_STEP * p.spacing:
+            raise ValueError(
+                f"speed x dt / 2 = {speed:g} m/s x {dt:g} s / 2 = {travel:.3g} m per half step is more "
+                f"than {SAMPLES_PER_HALF_STEP:g} samples of the runway {p.name!r} (sampled every "
+                f"{p.spacing:g} m): the run would step over its features; use dt <= "
+                f"{2 * SAMPLES_PER_HALF_STEP * p.spacing / speed:.3g} s at this speed")
 
 
 def _profile_rate(p, x):
@@ -117,8 +201,17 @@ def _ground_profiles(plant, profile, tracks):
     from ..excitation.inputs import runway_geometry
     from ..excitation.profiles import Profile
 
+    if isinstance(tracks, bool) or tracks not in (1, 2):
+        raise ValueError(f"tracks must be 1 (one profile under every tyre) or 2 (a pair of "
+                         f"profiles, left and right), got {tracks!r}")
     geometry = runway_geometry(plant.model)
-    profiles = [profile] if tracks == 1 else list(profile)
+    if tracks == 1:
+        profiles = [profile]
+    else:
+        if isinstance(profile, Profile) or not isinstance(profile, (tuple, list)) or len(profile) != 2:
+            raise ValueError(f"tracks=2 needs a pair of profiles (left, right), got "
+                             f"{type(profile).__name__}")
+        profiles = list(profile)
     for p in profiles:
         if not isinstance(p, Profile):
             raise ValueError(f"profile must be an aircraft_ss.excitation.profiles.Profile, got {type(p).__name__}")
@@ -159,6 +252,11 @@ def runway_inputs(plant: GroundPlant, profile, distance, speed, tracks=1):
                 x = p.distance[0] + s - geometry.offsets[i]
                 R[..., col] += weights[i, k] * p.height_at(x)
                 RD[..., col] += weights[i, k] * _profile_rate(p, x) * V
+    if not (np.isfinite(R).all() and np.isfinite(RD).all()):
+        bad = [p.name for p in profiles if not np.isfinite(p.height).all()]
+        raise ValueError(f"runway heights under the tyres are not finite (profile "
+                         f"{', '.join(map(repr, bad)) or 'heights'} or speed): every height must "
+                         f"be a finite number of metres")
     return R, RD
 
 
@@ -201,12 +299,13 @@ def taxi_runs(plant: GroundPlant, profiles, speed, duration=None, dt=1e-3, track
     if not profiles:
         raise ValueError("profiles must hold at least one runway")
     geometry = runway_geometry(plant.model)
+    grounds = [_ground_profiles(plant, q, tracks)[1] for q in profiles]
     if duration is None:
-        length = min(min(p.length for p in ([q] if tracks == 1 else q)) for q in profiles)
+        length = min(min(p.length for p in g) for g in grounds)
         duration = (length + geometry.wheelbase) / V
-    T = positive("duration", duration, "s")
-    dt = plant.check_step(dt, method)
-    N = max(int(math.ceil(T / dt - 1e-9)), 1)
+    dt, N = run_steps(plant, duration, dt, method)
+    for g in grounds:
+        check_resolution(g, V, dt)
     th = np.arange(2 * N + 1) * dt / 2
     RR = [runway_inputs(plant, p, V * th, V, tracks) for p in profiles]
     R = np.stack([r for r, _ in RR], axis=1)
@@ -303,9 +402,9 @@ def takeoff_run(plant: GroundPlant, profile, liftoff_speed, acceleration, start_
     if not Vlo > V0:
         raise ValueError(f"liftoff_speed = {Vlo:g} m/s must exceed start_speed = {V0:g} m/s")
     a = positive("acceleration", acceleration, "m/s^2")
-    dt = plant.check_step(dt, method)
     T = (Vlo - V0) / a
-    N = max(int(math.ceil(T / dt - 1e-9)), 1)
+    dt, N = run_steps(plant, T, dt, method, what=f"the time from {V0:g} to {Vlo:g} m/s at {a:g} m/s^2")
+    check_resolution(_ground_profiles(plant, profile, tracks)[1], Vlo, dt)
     th = np.minimum(np.arange(2 * N + 1) * dt / 2, T)
     V = V0 + a * th
     R, RD = runway_inputs(plant, profile, V0 * th + a * th ** 2 / 2, V, tracks)

@@ -545,3 +545,82 @@ def test_oleo_gas_volume_that_bottoms_out_is_named(tmp_path, model):
     bad = load(path)
     with pytest.raises(ModelError, match=r"oleo\.toml: gears\.nose\.oleo: the gas volume bottoms out"):
         GroundPlant(bad)
+
+
+# -- runs that cannot fail silently (issue 25) ----------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def bump():
+    return runway.one_minus_cosine(0.05, 5.0, total_length=30.0)
+
+
+@pytest.mark.parametrize("call, match", [
+    (lambda p, b: taxi_run(p, b, 20.0, duration=1e6), r"duration = 1e\+06 s at dt = 0.001 s would need 2e\+09"),
+    (lambda p, b: landing_run(p, 2.0, duration=1e7), r"duration = 1e\+07 s at dt = 0.00025 s would need"),
+    (lambda p, b: takeoff_run(p, b, 10.0, 1e-6), r"the time from 0 to 10 m/s at 1e-06 m/s\^2 = 1e\+07 s"),
+    (lambda p, b: landing_run(p, 2.0, dt=0), r"dt must be finite and > 0 s, got 0"),
+    (lambda p, b: landing_run(p, 2.0, dt=float("nan")), r"dt must be finite and > 0 s, got nan"),
+    (lambda p, b: taxi_run(p, b, 20.0, tracks=3), r"tracks must be 1 .* or 2 .*, got 3"),
+    (lambda p, b: taxi_run(p, b, 20.0, tracks=2), r"tracks=2 needs a pair of profiles"),
+    (lambda p, b: taxi_run(p, b, 1e6), r"500 m per half step is more than 2 samples .* use dt <= 2e-07 s"),
+])
+def test_sizes_steps_and_tracks_are_checked_before_allocating(plant, bump, call, match):
+    with pytest.raises(ValueError, match=match):
+        call(plant, bump)
+
+
+def test_closed_loop_run_size_is_checked(plant, bump):
+    from aircraft_ss import active
+    from aircraft_ss.nonlinear.closedloop import closed_loop_run
+
+    design = active.lqr_design(plant.model)
+    with pytest.raises(ValueError, match=r"duration = 1e\+07 s at dt = 0.001 s would need"):
+        closed_loop_run(plant, design, bump, 20.0, 1e7)
+
+
+@pytest.mark.parametrize("kw, match", [
+    (dict(y0=np.full((1, 22), np.nan)), r"y0\[0, 0\] = nan is not finite"),
+    (dict(y0=np.zeros((1, 21))), r"y0 must have shape \(B, 22\)"),
+    (dict(R=np.zeros((11, 1, 2))), r"R must have shape \(2N \+ 1, 1, 3\) .* ground inputs r_n, r_l, r_r"),
+    (dict(R=np.full((11, 1, 3), np.inf)), r"R\[0, 0, 0\] = inf is not finite \(m\)"),
+    (dict(lift=np.ones((10, 1))), r"lift must have shape \(11, 1\)"),
+    (dict(U=np.ones((11, 1, 2))), r"U must have shape \(11, 1, 3\) .* actuators u_n, u_l, u_r"),
+])
+def test_integrate_names_the_wrong_input(plant, kw, match):
+    from aircraft_ss.nonlinear.integrators import integrate
+
+    args = dict(y0=np.zeros((1, 22)), R=np.zeros((11, 1, 3)), lift=None, U=None) | kw
+    with pytest.raises(ValueError, match=match):
+        integrate(plant, args["y0"], 1e-3, args["R"], args["lift"], args["U"])
+
+
+def test_a_nan_runway_height_is_named(plant):
+    # a profile's heights are checked where it is built; one that slips through is named here
+    flat = runway.step(0.0, 0.0, total_length=10.0)
+    object.__setattr__(flat, "height", np.where(np.arange(flat.height.size) == 5, np.nan, flat.height))
+    with pytest.raises(ValueError, match=r"runway heights under the tyres are not finite"):
+        taxi_run(plant, flat, 10.0)
+
+
+def test_a_run_far_beyond_the_gear_stops_with_an_error_not_overflow(plant):
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")               # no numpy overflow warnings on the way
+        with pytest.raises((FloatingPointError, ValueError), match=r"diverged|through its stop"):
+            taxi_run(plant, runway.one_minus_cosine(300.0, 5.0, total_length=30.0), 20.0)
+
+
+def test_the_gear_limit_check_names_the_gear():
+    from aircraft_ss.nonlinear.groundrun import check_gear_limits
+
+    class P:
+        gears = [type("G", (), {"name": "nose"})(), type("G", (), {"name": "left"})()]
+
+    t = np.arange(3) * 0.1
+    s = np.zeros((3, 1, 2))
+    check_gear_limits(P, t, s + 0.39, np.array([[0.2, 0.2]]))         # in the stop, under a stroke
+    s[2, 0, 1] = 0.41
+    with pytest.raises(ValueError, match=r"gear 'left' \(run 0\) is driven 0.41 m at t = 0.2 s"):
+        check_gear_limits(P, t, s, np.array([[0.2, 0.2]]))
