@@ -1,7 +1,8 @@
 """Hypothesis properties of random model files, gear laws and runways (issue 25).
 
 Random beam fuselages on two gears, random occupant chains, random oleo struts and
-random runway profiles: symmetry and positive definiteness, static equilibrium,
+random runway profiles: symmetry and positive definiteness, static equilibrium, the
+stiff-beam limit (the rigid counterpart),
 rigid translation, the linearisation of the nonlinear plant, the drop-test energy
 balance, chains derived as declared.
 
@@ -201,3 +202,27 @@ def test_the_nonlinear_plant_rests_on_any_level_runway_and_linearises_to_the_mod
                    - plant.accelerations(y - e, r, np.zeros_like(r))[0])[0] / (2 * h)
     expect = -np.linalg.solve(plant.model.M, plant.model.K)
     np.testing.assert_allclose(J, expect, atol=1e-5 * np.abs(expect).max())
+
+
+@profile
+@given(st.integers(2, 6), st.floats(5.0, 20.0), st.floats(100.0, 1000.0), st.floats(0.05, 0.45),
+       st.floats(0.55, 0.95), st.floats(5.0, 6.5), st.floats(5.0, 6.5))
+def test_a_stiff_beam_converges_to_its_rigid_counterpart(n_el, length, mpl, a, b, log_k1, log_k2):
+    from aircraft_ss.model.shipped import rigid_counterpart
+
+    q = chr(34)
+    xs = [float(x) for x in np.linspace(-length / 2, length / 2, n_el + 1)]   # centre of mass at 0
+    pa, pb = xs[0] + a * length, xs[0] + b * length
+    EI = 1e4 * mpl * length ** 4                  # bending about 2e3 rad/s, gears about 10 rad/s
+    text = ('[model]\nname = "beam"\n[fuselage]\nbeam = "b"\n[beams.b]\n'
+            + f'aft = [{", ".join(q + f"{x!r} m" + q for x in xs)}]\n'
+            + f'EI = "{EI!r} N*m^2"\nmass_per_length = "{mpl!r} kg/m"\n'
+            + _point("p", pa) + _point("q", pb)
+            + _gear(1, "p", 10.0 ** log_k1, 1e3, 100.0) + _gear(2, "q", 10.0 ** log_k2, 1e3, 100.0))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        desc = parse_description(text, "<beam>")
+        flexible = Model(desc).modes().omega
+        rigid = Model(rigid_counterpart(desc)).modes().omega
+    # the rigid model's modes are the beam's below its bending (to (omega / omega_bend)^2)
+    np.testing.assert_allclose(flexible[:rigid.size], rigid, rtol=1e-3)
