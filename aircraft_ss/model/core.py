@@ -3,19 +3,17 @@
 from __future__ import annotations
 
 from dataclasses import replace
-from typing import TYPE_CHECKING
 
 import numpy as np
 
+from .._checks import flag
 from ..exceptions import ModelError
 from .assembly import Assembly, assemble
 from .conditioning import _check_not_free
+from .description import Description
 from .modal import ModalResult, modal_analysis
 from .roles import Topology, topology
 from .statespace import _check_signal_names
-
-if TYPE_CHECKING:
-    from .description import Description
 
 __all__ = ['Model']
 
@@ -65,6 +63,11 @@ class Model:
     """
 
     def __init__(self, description: Description, variant: str = "full"):
+        if not isinstance(description, Description):
+            raise ModelError(
+                f"Model needs a Description (from aircraft_ss.model.read_description or "
+                f"parse_description; or use load_model(path) or paper_model()), got "
+                f"{type(description).__name__}")
         self.description = description
         self.variant = variant
         a: Assembly = assemble(description)
@@ -274,6 +277,7 @@ class Model:
         >>> sens.absolute.shape[0]
         11
         """
+        include_damping = flag("include_damping", include_damping)
         from .sensitivity import frequency_sensitivities
 
         return frequency_sensitivities(self, include_damping)
@@ -316,6 +320,7 @@ class Model:
         >>> sys.nstates, sys.input_labels
         (18, ['r_n', 'r_l', 'r_r', 'u_n', 'u_l', 'u_r'])
         """
+        damping = flag("damping", damping)
         from .statespace import to_statespace
 
         return to_statespace(self, damping=damping, name=name, realization=realization)

@@ -8,6 +8,7 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
+from .._checks import suggest
 from ..exceptions import ModelError
 from .description import GROUND, Beam, Body, Description, GearRole, Link, OccupantRole, Parameter, Point, _check_value
 from .units import UnitError, parse_quantity
@@ -59,6 +60,15 @@ def _unknown_keys(table: Mapping[str, Any], allowed: set[str], where: str) -> No
         )
 
 
+def _names(table: Mapping[str, Any], where: str) -> Mapping[str, Any]:
+    """``table`` after checking that every key is a usable name (non-empty, no padding)."""
+    for key in table:
+        if not key or key.strip() != key or any(c in key for c in ".:\"' "):
+            raise ModelError(f"{where}: bad name {key!r} (a name must be non-empty, without "
+                             f"spaces, quotes, '.' or ':')")
+    return table
+
+
 def _table(value: Any, where: str) -> Mapping[str, Any]:
     if not isinstance(value, Mapping):
         raise ModelError(f"{where}: expected a table, got {type(value).__name__}")
@@ -84,8 +94,6 @@ class _Reader:
         path = f"{section}.{name}.{key}"
         where = self.where(section, name, key)
         text = entry[key]
-        if not isinstance(text, str):
-            raise ModelError(f"{where}: expected a string with a unit, e.g. '1 kg', got {text!r}")
         try:
             value = parse_quantity(text, dimension)
         except UnitError as exc:
@@ -146,6 +154,47 @@ def parse_description(text: str, source: str = "<string>") -> Description:
     return _build(data, source)
 
 
+#: Largest model description file read (bytes): 16 MiB, some hundred times a
+#: 1,000-node beam written out node by node.
+MAX_DESCRIPTION_BYTES = 16 * 2 ** 20
+
+
+def _read_regular_file(path: Path) -> bytes:
+    """The bytes of a regular file of at most :data:`MAX_DESCRIPTION_BYTES`.
+
+    Opened without blocking and checked on the open descriptor, so a FIFO, a
+    device (``/dev/zero``) or a directory is refused without reading it,
+    whatever the name was when it was looked up.
+    """
+    import os
+    import stat
+
+    flags = os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_NOCTTY", 0)
+    fd = os.open(path, flags)
+    try:
+        st = os.fstat(fd)
+        if not stat.S_ISREG(st.st_mode):
+            kind = ("a FIFO" if stat.S_ISFIFO(st.st_mode) else "a directory" if stat.S_ISDIR(st.st_mode)
+                    else "a device" if stat.S_ISCHR(st.st_mode) or stat.S_ISBLK(st.st_mode)
+                    else "a socket" if stat.S_ISSOCK(st.st_mode) else "not a regular file")
+            raise ModelError(f"{path}: is {kind}; a model description must be a regular file")
+        if st.st_size > MAX_DESCRIPTION_BYTES:
+            raise ModelError(f"{path}: {st.st_size} bytes, larger than a model description may be "
+                             f"({MAX_DESCRIPTION_BYTES} bytes, MAX_DESCRIPTION_BYTES)")
+        chunks, size = [], 0
+        while size <= MAX_DESCRIPTION_BYTES:
+            chunk = os.read(fd, 1 << 20)
+            if not chunk:
+                break
+            chunks.append(chunk)
+            size += len(chunk)
+        if size > MAX_DESCRIPTION_BYTES:
+            raise ModelError(f"{path}: grew beyond {MAX_DESCRIPTION_BYTES} bytes while read")
+        return b"".join(chunks)
+    finally:
+        os.close(fd)
+
+
 def read_description(path: str | Path) -> Description:
     """Read and validate a model description file (TOML).
 
@@ -167,7 +216,7 @@ def read_description(path: str | Path) -> Description:
         raise ModelError(f"the model description path must be a non-empty file name, got {path!r}")
     path = Path(path)
     try:
-        text = path.read_text(encoding="utf-8")
+        text = _read_regular_file(path).decode("utf-8")
     except UnicodeDecodeError as exc:
         raise ModelError(f"{path}: not UTF-8 text (byte {exc.start}: {exc.object[exc.start:exc.start + 1]!r}); "
                          f"save the description as UTF-8") from None
@@ -202,7 +251,7 @@ def _read_bodies(data: Mapping[str, Any], r: _Reader) -> list[Body]:
     """The ``[bodies]`` table: each body with exactly one of a mass or an inertia."""
     # bodies -------------------------------------------------------------
     bodies: list[Body] = []
-    for bname, entry in _table(data.get("bodies", {}), r.where("bodies")).items():
+    for bname, entry in _names(_table(data.get("bodies", {}), r.where("bodies")), r.where("bodies")).items():
         entry = _table(entry, r.where("bodies", bname))
         _unknown_keys(entry, _BODY_KEYS, r.where("bodies", bname))
         has = [k for k in ("mass", "inertia") if k in entry]
@@ -245,7 +294,7 @@ def _read_fuselage(data: Mapping[str, Any], r: _Reader, bodies: list[Body],
                 continue
             dof = _string(dof, r.where("fuselage", role))
             if dof not in by_name:
-                raise ModelError(f"{r.where('fuselage', role)}: no body {dof!r}")
+                raise ModelError(f"{r.where('fuselage', role)}: no body {dof!r}" + suggest(dof, by_name))
             if by_name[dof].rotational != (role != "bounce"):
                 need = "an inertia" if role != "bounce" else "a mass"
                 raise ModelError(f"{r.where('fuselage', role)}: body {dof!r} must have {need}")
@@ -271,7 +320,7 @@ def _read_points(data: Mapping[str, Any], r: _Reader, fuselage: Mapping[str, str
     if "points" in data:
         if not fuselage:
             raise ModelError(f"{r.where('points')}: points need a [fuselage] table")
-        for pname, entry in _table(data["points"], r.where("points")).items():
+        for pname, entry in _names(_table(data["points"], r.where("points")), r.where("points")).items():
             entry = _table(entry, r.where("points", pname))
             _unknown_keys(entry, _POINT_KEYS, r.where("points", pname))
             if pname in by_name:
@@ -304,7 +353,7 @@ def _read_links(data: Mapping[str, Any], r: _Reader, by_name: Mapping[str, Body]
     # links --------------------------------------------------------------
     links: list[Link] = []
     actuators: set[str] = set()
-    for lname, entry in _table(data.get("links", {}), r.where("links")).items():
+    for lname, entry in _names(_table(data.get("links", {}), r.where("links")), r.where("links")).items():
         entry = _table(entry, r.where("links", lname))
         where = r.where("links", lname)
         _unknown_keys(entry, _LINK_KEYS, where)
@@ -325,7 +374,8 @@ def _read_links(data: Mapping[str, Any], r: _Reader, by_name: Mapping[str, Body]
                     )
             elif place not in point_names:
                 raise ModelError(
-                    f"{r.where('links', lname, key)}: no body or point {place!r} "
+                    f"{r.where('links', lname, key)}: no body or point {place!r}"
+                    f"{suggest(place, [*by_name, *point_names]) or ' '}"
                     f"(bodies: {', '.join(by_name)}; points: {', '.join(point_names) or 'none'}; "
                     f"or 'ground:<input>')"
                 )
@@ -391,7 +441,7 @@ def _read_roles(data: Mapping[str, Any], r: _Reader, by_name: Mapping[str, Body]
     occupants = gears = None
     if "occupants" in data:
         occupants = []
-        for oname, entry in _table(data["occupants"], r.where("occupants")).items():
+        for oname, entry in _names(_table(data["occupants"], r.where("occupants")), r.where("occupants")).items():
             where = r.where("occupants", oname)
             entry = _table(entry, where)
             _unknown_keys(entry, _OCCUPANT_KEYS, where)
@@ -407,18 +457,20 @@ def _read_roles(data: Mapping[str, Any], r: _Reader, by_name: Mapping[str, Body]
                 b = _string(b, r.where("occupants", oname, "bodies"))
                 if b not in by_name or by_name[b].rotational:
                     raise ModelError(
-                        f"{r.where('occupants', oname, 'bodies')}: no translational body {b!r}")
+                        f"{r.where('occupants', oname, 'bodies')}: no translational body {b!r}"
+                        + suggest(b, [k for k, v in by_name.items() if not v.rotational]))
             if len(set(chain)) != len(chain):
                 raise ModelError(f"{r.where('occupants', oname, 'bodies')}: a body is listed twice")
             point = _string(entry["point"], r.where("occupants", oname, "point"))
             if point not in point_names:
-                raise ModelError(f"{r.where('occupants', oname, 'point')}: no point {point!r}")
+                raise ModelError(f"{r.where('occupants', oname, 'point')}: no point {point!r}"
+                                 + suggest(point, point_names))
             occupants.append(OccupantRole(oname, tuple(chain), point,
                                           _string(entry.get("label", ""), where)))
         occupants = tuple(occupants)
     if "gears" in data:
         gears = []
-        for gname, entry in _table(data["gears"], r.where("gears")).items():
+        for gname, entry in _names(_table(data["gears"], r.where("gears")), r.where("gears")).items():
             where = r.where("gears", gname)
             entry = _table(entry, where)
             _unknown_keys(entry, _GEAR_KEYS, where)
@@ -428,7 +480,8 @@ def _read_roles(data: Mapping[str, Any], r: _Reader, by_name: Mapping[str, Body]
                     raise ModelError(f"{where}: missing key {key!r}")
                 names[key] = _string(entry[key], r.where("gears", gname, key))
                 if names[key] not in link_names:
-                    raise ModelError(f"{r.where('gears', gname, key)}: no link {names[key]!r}")
+                    raise ModelError(f"{r.where('gears', gname, key)}: no link {names[key]!r}"
+                                     + suggest(names[key], link_names))
             oleo = _read_oleo(entry["oleo"], r, gname) if "oleo" in entry else None
             tyre_law = None
             if "tyre_law" in entry:
@@ -505,7 +558,7 @@ def _read_beams(data: Mapping[str, Any], r: _Reader, taken: set[str]):
     """The ``[beams]`` table: Beam entries and their node bodies (in node order)."""
     beams: list[Beam] = []
     bodies: list[Body] = []
-    for bname, entry in _table(data.get("beams", {}), r.where("beams")).items():
+    for bname, entry in _names(_table(data.get("beams", {}), r.where("beams")), r.where("beams")).items():
         where = r.where("beams", bname)
         entry = _table(entry, where)
         _unknown_keys(entry, _BEAM_KEYS, where)
@@ -523,8 +576,6 @@ def _read_beams(data: Mapping[str, Any], r: _Reader, taken: set[str]):
 
         def one(text, path, dimension, symbol=None, source=source):
             at = f"{r.source}: {path}"
-            if not isinstance(text, str):
-                raise ModelError(f"{at}: expected a string with a unit, got {text!r}")
             try:
                 value = parse_quantity(text, dimension)
             except UnitError as exc:
@@ -538,7 +589,7 @@ def _read_beams(data: Mapping[str, Any], r: _Reader, taken: set[str]):
             """Paths of a per-node or per-element list (or one uniform value)."""
             base = f"beams.{bname}.{key}"
             given = entry.get(key, default)
-            if isinstance(given, str):
+            if isinstance(given, (str, int, float)) and not isinstance(given, bool):
                 return (one(given, base, dimension, symbols.get(key)),) * count
             if not isinstance(given, list) or len(given) != count:
                 raise ModelError(f"{r.where('beams', bname, key)}: expected one value or a list "

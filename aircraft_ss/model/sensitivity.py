@@ -27,6 +27,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from .._checks import flag
 from ..exceptions import ModelError
 
 if TYPE_CHECKING:
@@ -245,6 +246,8 @@ class SensitivityResult:
             positions of ``l_t``, merged by :meth:`by_symbol`), on a
             symmetric diverging colour scale with a colour bar.
         """
+        normalised = flag("normalised", normalised)
+        skip_zero = flag("skip_zero", skip_zero)
         import matplotlib.pyplot as plt
 
         from ..plotting import control_plot
@@ -418,6 +421,7 @@ def frequency_sensitivities(model, include_damping: bool = False) -> Sensitivity
     >>> print(name, round(value, 2))
     k_uh 0.47
     """
+    include_damping = flag("include_damping", include_damping)
     desc = model.description
     names = [p for p, par in desc.parameters.items() if include_damping or par.dimension != "damping"]
     modes = model.modes()
