@@ -21,6 +21,8 @@ _EXPORTS = {
     'rate_function': '.integrators',
     'remainder_function': '.integrators',
     'etd_matrices': '.integrators',
+    'check_inputs': '.integrators',
+    'check_finite': '.integrators',
     'monte_carlo': '.montecarlo',
     'MonteCarloResult': '.montecarlo',
     'GroundPlant': '.plant',

@@ -13,10 +13,13 @@ _EXPORTS = {
     'ReportError': '.report',
     'MANIFEST': '.report',
     'comfort_summary_markdown': '.report',
-    'write_runway_report': '.runway',
-    'RunwayReportError': '.runway',
     'RUNWAY_MANIFEST': '.runway',
+    'RunwayReportError': '.runway',
+    'write_runway_report': '.runway',
+    'runway_report_files': '.runway',
     'write_profile_csv': '.runway',
+    'add_runway_parser': '.runway',
+    'cmd_runway': '.runway',
 }
 
 __all__ = list(_EXPORTS)
