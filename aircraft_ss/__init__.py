@@ -63,6 +63,8 @@ _EXPORTS = {
     "generalized_plant": ".active.robust",
     "h2_design": ".active.robust",
     "hinf_design": ".active.robust",
+    # the live explorer in Jupyter (the optional [explore] extra, imported on first use)
+    "explore": ".reporting.explorer",
     # modules of version 0.1, still importable under these names (deprecated paths)
     "runway": "",
     "ridecomfort": "",

@@ -20,6 +20,9 @@ _EXPORTS = {
     'write_profile_csv': '.runway',
     'add_runway_parser': '.runway',
     'cmd_runway': '.runway',
+    'Explorer': '.explorer',
+    'default_symbols': '.explorer',
+    'explore': '.explorer',
 }
 
 __all__ = list(_EXPORTS)
