@@ -417,8 +417,7 @@ class Result:
         """
         return self.table()
 
-    @property
-    def units(self) -> dict:
+    def column_units(self) -> dict:
         """The unit of each column of :meth:`display_rows` (``""`` where none).
 
         Returns
@@ -517,7 +516,7 @@ class Result:
             raise ImportError("to_pandas needs pandas: pip install 'aircraft_ss[pandas]'") from None
         rows = self.display_rows()
         df = pd.DataFrame(rows, columns=_columns(rows))
-        df.attrs["units"] = self.units
+        df.attrs["units"] = self.column_units()
         df.attrs["summary"] = self.summary()
         return df
 
@@ -531,7 +530,7 @@ class Result:
             values as ``{"re", "im"}``, non-finite numbers as None.
         """
         return {"type": type(self).__name__, "summary": self.summary(), "verdicts": self.verdicts(),
-                "units": self.units, "table": to_jsonable(self.display_rows())}
+                "units": self.column_units(), "table": to_jsonable(self.display_rows())}
 
     def to_json(self, **kwargs) -> str:
         """:meth:`to_dict` as a JSON string.
