@@ -35,7 +35,10 @@ def main(argv=None):
 
     import numpy as np
 
-    from aircraft_ss import freevibration, paper_model, ridecomfort, transmissibility
+    from aircraft_ss import paper_model
+    from aircraft_ss.analysis.freevibration import damped_modes
+    from aircraft_ss.analysis.transmissibility import floor_to_head
+    from aircraft_ss.comfort.randomrunway import random_runway_rms
     from aircraft_ss.reporting.explorer import BODE_OMEGA, default_symbols, explore
 
     model = paper_model()
@@ -61,9 +64,9 @@ def main(argv=None):
     m = ex.current_model()
     parts = {
         "with_values": best(lambda: model.with_values(**{names[0]: ex.start[names[0]] * 1.1})),
-        "floor_to_head": best(lambda: transmissibility.floor_to_head(m, BODE_OMEGA)),
-        "damped_modes": best(lambda: freevibration.damped_modes(m)),
-        "random_runway_rms": best(lambda: ridecomfort.random_runway_rms(m, "C", 10.0, attribution="bins")),
+        "floor_to_head": best(lambda: floor_to_head(m, BODE_OMEGA)),
+        "damped_modes": best(lambda: damped_modes(m)),
+        "random_runway_rms": best(lambda: random_runway_rms(m, "C", 10.0, attribution="bins")),
         "figures (SVG)": best(ex._draw),
     }
     print(f"explorer update, paper model, {len(ex.sliders)} sliders, {len(times)} slider moves "

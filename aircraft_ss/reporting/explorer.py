@@ -4,16 +4,16 @@
 
 - the occupant's floor-to-head acceleration transmissibility (Bode:
   magnitude and phase against frequency in Hz;
-  :func:`aircraft_ss.transmissibility.floor_to_head`), the starting model's
+  :func:`aircraft_ss.analysis.transmissibility.floor_to_head`), the starting model's
   curve in grey beneath;
 - the ride-band poles of the damped plant (0.1-40 Hz,
-  :func:`aircraft_ss.freevibration.damped_modes`), each pair at its damping
+  :func:`aircraft_ss.analysis.freevibration.damped_modes`), each pair at its damping
   ratio and natural frequency and labelled with its dominant DOF;
 - the seat ``a_w`` (ISO 2631-1, ``Wk``, seat surface) with its Annex C
   comfort label and the head's ``Wk``-weighted r.m.s. (not a quantity of the
   standard, which weights the seat surface; shown for comparison) on an
   ISO 8608 random runway at the chosen speed and roughness class
-  (:func:`aircraft_ss.ridecomfort.random_runway_rms`: the one-track runway
+  (:func:`aircraft_ss.comfort.randomrunway.random_runway_rms`: the one-track runway
   response through the batched modal frequency response);
 - a button that writes the current values as a ``model.with_values(...)``
   call, to carry into a script.
@@ -41,9 +41,12 @@ from collections.abc import Mapping, Sequence
 
 import numpy as np
 
-from aircraft_ss import comfort, freevibration, ridecomfort, transmissibility
-from aircraft_ss.description import ModelError
-from aircraft_ss.plotting import RIDE_BAND_HZ, frequency_grid
+from ..algorithms.grids import RIDE_BAND_HZ, frequency_grid
+from ..analysis.freevibration import damped_modes
+from ..analysis.transmissibility import floor_to_head
+from ..comfort.iso2631 import comfort_label
+from ..comfort.randomrunway import random_runway_rms
+from ..exceptions import ModelError
 
 __all__ = ["Explorer", "default_symbols", "explore"]
 
@@ -430,9 +433,9 @@ class Explorer:
         t0 = time.perf_counter()
         model = self.current_model()
         self.model = model
-        self.transmissibility = transmissibility.floor_to_head(model, BODE_OMEGA, occupant=self.occupant)
-        self.modes = freevibration.damped_modes(model)
-        self.ride = ridecomfort.random_runway_rms(model, self.roughness.value, self.speed.value,
+        self.transmissibility = floor_to_head(model, BODE_OMEGA, occupant=self.occupant)
+        self.modes = damped_modes(model)
+        self.ride = random_runway_rms(model, self.roughness.value, self.speed.value,
                                                   attribution="bins", occupant=self.occupant)
         if self._base_curve is None:
             self._base_curve = self.bode_data
@@ -447,9 +450,9 @@ class Explorer:
                 f"one track: "
                 f"seat a<sub>w</sub> = <span class='ass-seat-aw' data-value='{seat!r}'>{seat:.4g}</span> "
                 f"m/s&sup2; (ISO 2631-1 W<sub>k</sub>): <b class='ass-verdict'>"
-                f"{html.escape(comfort.comfort_label(seat))}</b> (Annex C); "
+                f"{html.escape(comfort_label(seat))}</b> (Annex C); "
                 f"head W<sub>k</sub> r.m.s. = <span class='ass-head-aw' data-value='{head!r}'>{head:.4g}"
-                f"</span> m/s&sup2;: {html.escape(comfort.comfort_label(head))} "
+                f"</span> m/s&sup2;: {html.escape(comfort_label(head))} "
                 f"(the standard weights the seat surface; the head value is for comparison)</div>")
 
     def _draw(self) -> str:

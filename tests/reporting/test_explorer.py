@@ -11,12 +11,12 @@ import pytest
 pytest.importorskip("ipywidgets")
 
 from aircraft_ss import load_model, paper_model  # noqa: E402
-from aircraft_ss.description import ModelError  # noqa: E402
-from aircraft_ss.freevibration import damped_modes  # noqa: E402
+from aircraft_ss.analysis.freevibration import damped_modes  # noqa: E402
+from aircraft_ss.analysis.transmissibility import floor_to_head  # noqa: E402
+from aircraft_ss.comfort.randomrunway import random_runway_rms  # noqa: E402
+from aircraft_ss.exceptions import ModelError  # noqa: E402
 from aircraft_ss.reporting import explorer as explorer_module  # noqa: E402
 from aircraft_ss.reporting.explorer import Explorer, default_symbols, explore  # noqa: E402
-from aircraft_ss.ridecomfort import random_runway_rms  # noqa: E402
-from aircraft_ss.transmissibility import floor_to_head  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
 RENAMED = ROOT / "docs" / "examples" / "renamed.toml"

@@ -148,8 +148,8 @@ def test_dragging_a_slider_shows_the_a_w_the_api_computes(served, browser):
     from selenium.webdriver.support.ui import WebDriverWait
 
     from aircraft_ss import paper_model
+    from aircraft_ss.comfort.randomrunway import random_runway_rms
     from aircraft_ss.reporting.explorer import _css, default_symbols
-    from aircraft_ss.ridecomfort import random_runway_rms
 
     model = paper_model()
     assert NAME in default_symbols(model)["seat"]
@@ -183,7 +183,7 @@ def test_dragging_a_slider_shows_the_a_w_the_api_computes(served, browser):
     assert shown == pytest.approx(expected, rel=1e-12)
     assert browser.find_element(By.CSS_SELECTOR, ".ass-seat-aw").text == f"{expected:.4g}"
     # the label the page prints is the one of that value
-    from aircraft_ss.comfort import comfort_label
+    from aircraft_ss.comfort.iso2631 import comfort_label
 
     verdict = browser.find_element(By.CSS_SELECTOR, ".ass-verdict").text
     assert verdict == comfort_label(expected)
