@@ -560,15 +560,21 @@ class Result:
         Raises
         ------
         TypeError
-            If the result type draws nothing.
+            If the result type draws nothing (neither it nor a base class has
+            a plot function).
         """
-        name = cls._plot or plot_function_name(cls)
-        module, _, func = name.rpartition(":")
-        mod = importlib.import_module(module or cls.__module__)
-        fn = getattr(mod, func, None)
-        if not callable(fn):
-            raise TypeError(f"{cls.__name__} has no plot: no function {func!r} in {mod.__name__}")
-        return fn
+        tried = []
+        for klass in cls.__mro__:                   # a subclass draws as its base unless it has its own
+            if klass in (Result, object) or not issubclass(klass, Result):
+                continue
+            name = klass.__dict__.get("_plot") or plot_function_name(klass)
+            module, _, func = name.rpartition(":")
+            mod = importlib.import_module(module or klass.__module__)
+            fn = getattr(mod, func, None)
+            if callable(fn):
+                return fn
+            tried.append(f"{mod.__name__}.{func}")
+        raise TypeError(f"{cls.__name__} has no plot: none of {', '.join(tried)}")
 
     def plot(self, *args, ax=None, fig=None, **kwargs):
         """Draw the result: hand off to the plot function of its type.
@@ -590,11 +596,18 @@ class Result:
 
         Notes
         -----
-        A leading positional axes is taken as ``ax`` (``result.plot(ax)``).
+        A leading positional axes is taken as ``ax`` (``result.plot(ax)``), a
+        leading positional figure as ``fig``.
         """
         if args and ax is None and _is_axes(args[0]):
             ax, args = args[0], args[1:]
+        elif args and fig is None and _is_figure(args[0]):
+            fig, args = args[0], args[1:]
         return type(self).plot_function()(self, *args, ax=ax, fig=fig, **kwargs)
+
+
+def _is_figure(obj) -> bool:
+    return hasattr(obj, "add_subplot") and hasattr(obj, "subfigures")    # a Figure or a SubFigure
 
 
 def _is_axes(obj) -> bool:

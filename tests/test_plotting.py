@@ -438,14 +438,30 @@ def _ground_instances(model):
     }
 
 
+def _draws(cls) -> bool:
+    """A result type with a plot function (the result base's one plot path)."""
+    from aircraft_ss.results import Result
+
+    if issubclass(cls, Result):
+        try:
+            cls.plot_function()
+        except TypeError:
+            return False
+        return True
+    return callable(getattr(cls, "plot", None))
+
+
 def _result_classes():
     found = {}
     for mod in public_modules():
         for name, obj in inspect.getmembers(mod, inspect.isclass):
-            if obj.__module__ == mod.__name__ and not name.startswith("_") and \
-                    callable(getattr(obj, "plot", None)):
+            if obj.__module__ == mod.__name__ and not name.startswith("_") and _draws(obj):
                 found[name] = obj
     return found
+
+
+#: Result types whose plot draws several axes: given a figure, never one axes.
+MULTI_AXES = {"FreeVibrationStudy", "PopulationResult"}
 
 
 def test_every_result_class_plots_into_given_axes_and_returns_a_controlplot(model):
@@ -458,18 +474,18 @@ def test_every_result_class_plots_into_given_axes_and_returns_a_controlplot(mode
         obj = instances[name]
         assert isinstance(obj, cls)
         params = inspect.signature(cls.plot).parameters
+        assert "ax" in params and "fig" in params, f"{name}.plot takes ax= and fig="
         args = ("y_f",) if name == "FreeVibrationStudy" else ()
-        if "ax" in params:
+        if name not in MULTI_AXES:
             fig, ax = plt.subplots()
             cplt = obj.plot(*args, ax=ax)
             assert isinstance(cplt, control.ControlPlot), name
             assert ax in list(cplt.axes.flat) and cplt.figure is fig, name
-        else:
-            assert "fig" in params, f"{name}.plot takes neither ax= nor fig="
-            fig = plt.figure()
-            cplt = obj.plot(*args, fig=fig)
-            assert isinstance(cplt, control.ControlPlot), name
-            assert cplt.figure is fig and all(a.figure is fig for a in cplt.axes.flat), name
+            assert _figure_checks.problems([fig]) == [], name
+        fig = plt.figure(layout="constrained")
+        cplt = obj.plot(*args, fig=fig)
+        assert isinstance(cplt, control.ControlPlot), name
+        assert cplt.figure is fig and all(a.figure is fig for a in cplt.axes.flat), name
         assert _figure_checks.problems([fig]) == [], name
         # without ax / fig: a new figure, same type
         assert isinstance(obj.plot(*args), control.ControlPlot), name

@@ -24,6 +24,7 @@ from ..comfort.iso2631 import evaluate as _comfort_evaluate
 from ..excitation.inputs import delayed_runway_response, runway_geometry
 from ..model.core import Model
 from ..model.statespace import output_groups
+from ..results import Result
 from .designs import ActiveDesign, passive_design
 from .plant import ActivePlant, active_plant, role_outputs
 from .runs import Run, default_runs
@@ -96,7 +97,7 @@ def _runway_frd(design: ActiveDesign, output: str, omega, speed) -> control.Freq
 
 
 @dataclass(frozen=True, eq=False)
-class ComparisonResult:
+class ComparisonResult(Result):
     """Passive against active designs over taxi runs.
 
     Attributes
@@ -233,13 +234,14 @@ class ComparisonResult:
         """
         return {k: d.poles() for k, d in self.designs.items()}
 
-    def table(self, run: str) -> list[dict]:
-        """The metrics of one run as table rows, one per metric (SI).
+    def table(self, run: str | None = None) -> list[dict]:
+        """The metrics of one run (or of every run) as table rows, one per metric (SI).
 
         Parameters
         ----------
-        run : str
-            Name of one of ``runs``.
+        run : str, optional
+            Name of one of ``runs``; default every run, each row then
+            starting with its ``run``.
 
         Returns
         -------
@@ -264,6 +266,8 @@ class ComparisonResult:
         >>> row["metric"], row["unit"], row["skyhook"] < row["passive"]
         ('seat_a_w', 'm/s^2', True)
         """
+        if run is None:
+            return [{"run": r.name, **row} for r in self.runs for row in self.table(r.name)]
         self._check(run, "passive", "seat_a_w")
         rows = [{"metric": key, "label": label, "unit": unit,
                  **{d: float(self.metrics[run, d][key]) for d in self.designs}}
@@ -272,13 +276,14 @@ class ComparisonResult:
                      **{d: -100 * self.reduction(run, d) + 0.0 for d in self.designs}})
         return rows
 
-    def text(self, run: str) -> str:
+    def text(self, run: str | None = None) -> str:
         """The metric table of one run as text, designs as columns (mm, kN for strokes and forces).
 
         Parameters
         ----------
-        run : str
-            Name of one of ``runs``.
+        run : str, optional
+            Name of one of ``runs``; default every run's table, then the
+            closed-loop poles of each design (also ``str()``).
 
         Returns
         -------
@@ -306,6 +311,15 @@ class ComparisonResult:
         ...
         seat a_w change (%)  +0.0  -43.5
         """
+        if run is None:
+            parts = [self.text(r.name) for r in self.runs]
+            lines = []
+            for k, p in self.poles().items():
+                mag = np.abs(p)
+                zeta = -p.real / np.where(mag > 0, mag, 1.0)
+                lines.append(f"  {k}: {p.size} poles, max Re {p.real.max():.3g} rad/s, "
+                             f"least damping ratio {zeta.min():.3f}")
+            return "\n\n".join(parts) + "\n\nclosed-loop poles\n" + "\n".join(lines)
         self._check(run, "passive", "seat_a_w")
         names = list(self.designs)
         rows = []
@@ -317,15 +331,25 @@ class ComparisonResult:
         run_obj = next(r for r in self.runs if r.name == run)
         return f"{run_obj}\n" + text_table(["metric"] + names, rows)
 
-    def __str__(self) -> str:
-        parts = [self.text(r.name) for r in self.runs]
-        lines = []
-        for k, p in self.poles().items():
-            mag = np.abs(p)
-            zeta = -p.real / np.where(mag > 0, mag, 1.0)
-            lines.append(f"  {k}: {p.size} poles, max Re {p.real.max():.3g} rad/s, "
-                         f"least damping ratio {zeta.min():.3f}")
-        return "\n\n".join(parts) + "\n\nclosed-loop poles\n" + "\n".join(lines)
+    def summary(self) -> str:
+        """One line: the designs and runs compared.
+
+        Returns
+        -------
+        str
+        """
+        return (f"{', '.join(self.designs)} over {len(self.runs)} run(s): "
+                f"{', '.join(r.name for r in self.runs)}")
+
+    def verdicts(self) -> list[str]:
+        """The seat ``a_w`` change of each active design on each run, in words.
+
+        Returns
+        -------
+        list of str
+        """
+        return [f"{d} on {r.name}: seat a_w {-100 * self.reduction(r.name, d):+.1f} % against passive"
+                for r in self.runs for d in self.designs if d != "passive"]
 
     def bode(self, output: str | None = None, omega=None, speed: float | None = None, *,
              fig=None, ax=None):
@@ -375,58 +399,64 @@ class ComparisonResult:
                     title=f"runway height to {words.split(' [')[0]} at {speed:g} m/s, "
                           f"passive and active gear [r -> {output}]", fig=fig, ax=ax)
 
-    def plot(self, run: str | None = None, signal: str | None = None, ax=None):
-        """Time histories of one signal for every design.
 
-        Parameters
-        ----------
-        run : str, optional
-            Name of one of ``runs``; default the first run.
-        signal : str, optional
-            A closed-loop output: any plant output (SI: m, rad, m/s, rad/s,
-            m/s^2, rad/s^2) or actuator force (N); default the occupant's
-            seat acceleration (m/s^2).
-        ax : matplotlib.axes.Axes, optional
-            Axes to draw in; default a new figure.
+def comparison_result_plot(result, run=None, signal=None, *, ax=None, fig=None):
+    """Time histories of one signal for every design.
 
-        Returns
-        -------
-        control.ControlPlot
-            One line per design against time (s), told apart by line style,
-            with a legend; displacements in mm or micrometres as the data ask.
+    Parameters
+    ----------
+    result : ComparisonResult
+        The result to draw.
+    run : str, optional
+        Name of one of ``runs``; default the first run.
+    signal : str, optional
+        A closed-loop output: any plant output (SI: m, rad, m/s, rad/s,
+        m/s^2, rad/s^2) or actuator force (N); default the occupant's
+        seat acceleration (m/s^2).
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw in; default a new figure.
+    fig : matplotlib.figure.Figure, optional
+        Figure to draw in when ``ax`` is not given (its first axes, or a new one).
 
-        Raises
-        ------
-        ValueError
-            For an unknown run or signal.
-        """
-        from ..plotting import STYLES, control_plot, display_scale, new_axes, signal_label, signal_unit
+    Returns
+    -------
+    control.ControlPlot
+        One line per design against time (s), told apart by line style,
+        with a legend; displacements in mm or micrometres as the data ask.
 
-        run = self.runs[0].name if run is None else run
-        self._check(run, "passive", "seat_a_w")
-        model = next(iter(self.designs.values())).plant.model
-        if signal is None:
-            signal = role_outputs(self.designs["passive"].plant.model, self.occupant)["seat"]
-        data = {}
-        for d in self.designs:
-            r = self.responses[run, d]
-            labels = list(r.output_labels)
-            if signal not in labels:
-                raise ValueError(f"signal: unknown signal {signal!r}; have {', '.join(labels)}")
-            data[d] = (r.time, np.asarray(r.outputs)[labels.index(signal)])
-        unit = signal_unit(model, signal)
-        factor, unit = display_scale(np.concatenate([y for _, y in data.values()]), unit)
-        ax = new_axes(ax)
-        lines = []
-        for k, (d, (t, y)) in enumerate(data.items()):
-            color, ls, _ = STYLES[k % len(STYLES)]
-            lines.extend(ax.plot(t, factor * y, color=color, ls=ls, lw=1.0, label=d))
-        ax.set_xlabel("time (s)")
-        ax.set_ylabel(f"{signal_label(model, signal)} ({unit})")
-        ax.set_title(f"run {run!r}: passive and active gear", fontsize="medium")
-        ax.grid(alpha=0.3)
-        legend = ax.legend(fontsize="small")
-        return control_plot([lines], [[ax]], ax.figure, legend)
+    Raises
+    ------
+    ValueError
+        For an unknown run or signal.
+    """
+    from ..plotting import STYLES, control_plot, display_scale, signal_label, signal_unit
+    from ..results import plot_axes
+
+    run = result.runs[0].name if run is None else run
+    result._check(run, "passive", "seat_a_w")
+    model = next(iter(result.designs.values())).plant.model
+    if signal is None:
+        signal = role_outputs(result.designs["passive"].plant.model, result.occupant)["seat"]
+    data = {}
+    for d in result.designs:
+        r = result.responses[run, d]
+        labels = list(r.output_labels)
+        if signal not in labels:
+            raise ValueError(f"signal: unknown signal {signal!r}; have {', '.join(labels)}")
+        data[d] = (r.time, np.asarray(r.outputs)[labels.index(signal)])
+    unit = signal_unit(model, signal)
+    factor, unit = display_scale(np.concatenate([y for _, y in data.values()]), unit)
+    ax = plot_axes(ax, fig)
+    lines = []
+    for k, (d, (t, y)) in enumerate(data.items()):
+        color, ls, _ = STYLES[k % len(STYLES)]
+        lines.extend(ax.plot(t, factor * y, color=color, ls=ls, lw=1.0, label=d))
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel(f"{signal_label(model, signal)} ({unit})")
+    ax.set_title(f"run {run!r}: passive and active gear", fontsize="medium")
+    ax.grid(alpha=0.3)
+    legend = ax.legend(fontsize="small")
+    return control_plot([lines], [[ax]], ax.figure, legend)
 
 
 def _unwrap_design(d):

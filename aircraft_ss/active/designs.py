@@ -32,6 +32,7 @@ from ..algorithms.signals import close_loop_by_name as _feedback
 from ..exceptions import ModelError
 from ..excitation.profiles import ISO8608_BAND, ISO8608_N0
 from ..model.statespace import output_groups
+from ..results import Result
 from .plant import ActivePlant, active_plant, gear_mounts, role_outputs, sensor_kind
 from .runs import roughness_level
 
@@ -88,7 +89,7 @@ def _as_plant(model_or_plant) -> ActivePlant:
 
 
 @dataclass(frozen=True, eq=False)
-class ActiveDesign:
+class ActiveDesign(Result):
     """A controller for the active gear and its closed loop.
 
     Attributes
@@ -155,7 +156,13 @@ class ActiveDesign:
         """
         return bool(np.all(self.poles().real < 0))
 
-    def __str__(self) -> str:
+    def text(self) -> str:
+        """The result as text (also ``str()``).
+
+        Returns
+        -------
+        str
+        """
         p = self.poles()
         mag = np.abs(p)
         zeta = -p.real / np.where(mag > 0, mag, 1.0)
@@ -346,7 +353,7 @@ def skyhook_design(model, c_sky: float = 1e5, name: str = "skyhook",
 
 
 @dataclass(frozen=True, eq=False)
-class LQRCost:
+class LQRCost(Result):
     r"""Quadratic cost ``J = integral(z' W z + u' R_u u) dt`` as LQR matrices.
 
     Attributes
@@ -375,10 +382,27 @@ class LQRCost:
     N: np.ndarray
     weights: dict
 
-    def __str__(self) -> str:
+    def text(self) -> str:
+        """The result as text (also ``str()``).
+
+        Returns
+        -------
+        str
+        """
         rows = [(o, f"{w:.3g}") for o, w in zip(self.outputs, np.diag(self.W))]
         rows.append(("force (each u)", f"{self.R_u[0, 0]:.3g}"))
         return "LQR cost  J = int z'Wz + u'R_u u dt\n" + text_table(("output", "weight"), rows)
+
+    def table(self) -> list[dict]:
+        """One row per weighted signal: the output (or the forces) and its weight.
+
+        Returns
+        -------
+        list of dict
+        """
+        rows = [{"signal": o, "weight": float(w)} for o, w in zip(self.outputs, np.diag(self.W))]
+        rows.append({"signal": "force (each u)", "weight": float(self.R_u[0, 0])})
+        return rows
 
 
 def lqr_cost(model, *, occupant: str | None = None, **weights: float) -> LQRCost:

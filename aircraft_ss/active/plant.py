@@ -36,6 +36,7 @@ from ..analysis.freevibration import DampedModes, damped_modes
 from ..exceptions import ModelError
 from ..model.core import Model
 from ..model.statespace import output_groups
+from ..results import Result
 
 __all__ = [
     "ActivePlant",
@@ -153,7 +154,13 @@ class ModalTable(DampedModes):
         """
         return np.flatnonzero(self.observability < self.tol)
 
-    def __str__(self) -> str:
+    def text(self) -> str:
+        """The result as text (also ``str()``).
+
+        Returns
+        -------
+        str
+        """
         rows = [(i + 1, f"{f:.3f}", f"{z:.3f}", d, f"{c:.2e}", f"{o:.2e}")
                 for i, (f, z, d, c, o) in enumerate(zip(
                     self.frequency_hz, self.zeta, self.dominant,
@@ -164,7 +171,7 @@ class ModalTable(DampedModes):
 
 
 @dataclass(frozen=True, eq=False)
-class ActivePlant:
+class ActivePlant(Result):
     """The plant as seen by an active-gear controller.
 
     Attributes
@@ -283,11 +290,28 @@ class ActivePlant:
         return ModalTable(**base, controllability=ctrb, observability=obsv,
                           actuators=tuple(actuators), sensors=tuple(sensors), tol=tol)
 
-    def __str__(self) -> str:
+    def text(self) -> str:
+        """The result as text (also ``str()``).
+
+        Returns
+        -------
+        str
+        """
         return (f"active plant of {self.model!r}: {self.system.nstates} states\n"
                 f"  controls     {', '.join(self.controls)} (N)\n"
                 f"  disturbances {', '.join(self.disturbances)} (m)\n"
                 f"  sensors      {', '.join(self.sensors)}")
+
+    def table(self) -> list[dict]:
+        """One row per channel of the plant: its name, role and unit.
+
+        Returns
+        -------
+        list of dict
+        """
+        return ([{"channel": c, "role": "control", "unit": "N"} for c in self.controls]
+                + [{"channel": d, "role": "disturbance", "unit": "m"} for d in self.disturbances]
+                + [{"channel": s, "role": "sensor", "unit": ""} for s in self.sensors])
 
 
 def _names(given, default, argument, available) -> tuple[str, ...]:

@@ -31,6 +31,7 @@ from ..comfort.weightings import weighting_sections
 from ..excitation.inputs import pade_delay, runway_geometry
 from ..excitation.profiles import ISO8608_BAND, ISO8608_N0
 from ..model.statespace import output_groups
+from ..results import Result
 from .designs import closed_loop_design
 from .plant import ActivePlant, active_plant, sensor_kind
 from .runs import roughness_level
@@ -338,7 +339,7 @@ def generalized_plant(model, performance=None, *, speed: float = 10.0,
 
 
 @dataclass(frozen=True, eq=False)
-class RobustDesign:
+class RobustDesign(Result):
     """An H2 or H-infinity controller on a generalized plant, and its closed loops.
 
     Attributes
@@ -423,7 +424,13 @@ class RobustDesign:
         p = self.performance_loop.poles()
         return bool(np.all(p.real < 0))
 
-    def __str__(self) -> str:
+    def text(self) -> str:
+        """The result as text (also ``str()``).
+
+        Returns
+        -------
+        str
+        """
         head = {"h2": "H2", "hinf": "H-infinity"}[self.kind]
         k = self.controller
         lines = [f"{head} design {self.name!r}: controller {k.ninputs} -> {k.noutputs} "

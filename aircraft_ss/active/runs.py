@@ -20,6 +20,7 @@ import numpy as np
 from .._checks import check_speed, positive
 from ..excitation import profiles as _runway
 from ..excitation.inputs import runway_geometry, taxi_inputs
+from ..results import Result
 
 if TYPE_CHECKING:
     from ..model.core import Model
@@ -58,7 +59,7 @@ def roughness_level(roughness_class) -> float:
 
 
 @dataclass(frozen=True, eq=False)
-class Run:
+class Run(Result):
     """A taxi run: runway heights under each tyre against time.
 
     Attributes
@@ -95,7 +96,13 @@ class Run:
         """
         return getattr(self.profile, "name", self.name)
 
-    def __str__(self) -> str:
+    def text(self) -> str:
+        """The result as text (also ``str()``).
+
+        Returns
+        -------
+        str
+        """
         return (f"run {self.name!r}: {self.description}; {self.time[-1] - self.time[0]:.1f} s "
                 f"at {self.speed:g} m/s, dt = {self.time[1] - self.time[0]:.3g} s")
 

@@ -9,12 +9,13 @@ import numpy as np
 import scipy.signal
 
 from .._checks import number
+from ..results import Result
 
 __all__ = ['Peak', 'find_peaks', 'largest_peak', 'parabola_vertex']
 
 
 @dataclass(frozen=True)
-class Peak:
+class Peak(Result):
     """A resonance peak of a transmissibility.
 
     Attributes
@@ -28,7 +29,13 @@ class Peak:
     frequency_hz: float
     gain: float
 
-    def __str__(self) -> str:
+    def text(self) -> str:
+        """The result as text (also ``str()``).
+
+        Returns
+        -------
+        str
+        """
         return f"{self.frequency_hz:.3f} Hz: {self.gain:.4g}"
 
 

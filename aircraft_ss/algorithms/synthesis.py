@@ -11,6 +11,7 @@ import numpy as np
 import scipy.linalg
 
 from .._checks import flag, positive
+from ..results import Result
 
 __all__ = ['GeneralizedPlant', 'RankConditionError', 'GammaNotReachedError', 'h2_norm', 'hinf_norm']
 
@@ -28,7 +29,7 @@ class GammaNotReachedError(ValueError):
 
 
 @dataclass(frozen=True, eq=False)
-class GeneralizedPlant:
+class GeneralizedPlant(Result):
     """A generalized plant ``P: [w; u] -> [z; y]`` with named channels.
 
     Attributes
@@ -96,12 +97,30 @@ class GeneralizedPlant:
         return (A, B[:, :nw], B[:, nw:], C[:nz], C[nz:],
                 D[:nz, :nw], D[:nz, nw:], D[nz:, :nw], D[nz:, nw:])
 
-    def __str__(self) -> str:
+    def text(self) -> str:
+        """The result as text (also ``str()``).
+
+        Returns
+        -------
+        str
+        """
         return (f"generalized plant {self.system.name!r}: {self.system.nstates} states\n"
                 f"  w ({len(self.disturbances)}) {', '.join(self.disturbances)}\n"
                 f"  u ({self.ncon}) {', '.join(self.controls)}\n"
                 f"  z ({len(self.performance)}) {', '.join(self.performance)}\n"
                 f"  y ({self.nmeas}) {', '.join(self.measurements)}")
+
+    def table(self) -> list[dict]:
+        """One row per channel: its name and its part of the plant (w, u, z or y).
+
+        Returns
+        -------
+        list of dict
+        """
+        return ([{"channel": c, "part": "w (disturbance)"} for c in self.disturbances]
+                + [{"channel": c, "part": "u (control)"} for c in self.controls]
+                + [{"channel": c, "part": "z (performance)"} for c in self.performance]
+                + [{"channel": c, "part": "y (measurement)"} for c in self.measurements])
 
 
 def as_generalized(P, nmeas, ncon) -> GeneralizedPlant:

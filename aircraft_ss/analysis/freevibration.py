@@ -12,6 +12,7 @@ import numpy as np
 
 from .._checks import flag, positive
 from ..algorithms.fastresponse import COND_MAX, ModalForm
+from ..results import Result
 
 if TYPE_CHECKING:
     from ..model.core import Model
@@ -114,7 +115,7 @@ def modal_superposition(model: Model, x0: Mapping[str, float], t) -> np.ndarray:
 
 
 @dataclass(frozen=True)
-class DampedModes:
+class DampedModes(Result):
     """Poles of a damped plant, in pairs (oscillatory) or alone (overdamped).
 
     The one damped-modes type of the package: :func:`damped_modes` returns it
@@ -230,41 +231,65 @@ class DampedModes:
         return PoleZeroMap(poles, np.zeros(0, complex), ("system",) * poles.size, (), labels,
                            title, "poles", "zeros")
 
-    def plot(self, ax=None, *, full: bool = False, band_hz=(0.1, 40.0), title=None):
-        """Pole map of the damped plant, zoomed on the 0.1-40 Hz modes, each labelled.
-
-        Parameters
-        ----------
-        ax : matplotlib.axes.Axes, optional
-            Axes to draw in; default a new figure.
-        full : bool, optional
-            Show every pole (default: the modes of ``band_hz``).
-        band_hz : (float, float), optional
-            Band of the zoom (Hz), default 0.1-40 Hz.
-        title : str, optional
+    def text(self) -> str:
+        """The result as text (also ``str()``).
 
         Returns
         -------
-        control.ControlPlot
-            Axes in rad/s, damping-ratio rays and natural-frequency arcs in
-            Hz, each pair labelled by dominant DOF and frequency.
-
-        Examples
-        --------
-        >>> from aircraft_ss import paper_model
-        >>> cplt = damped_modes(paper_model()).plot()
-        >>> cplt.axes[0, 0].get_xlabel()
-        'real part σ (rad/s)'
+        str
         """
-        full = flag("full", full)
-        return self.pole_zero_map().plot(ax, full=full, band_hz=band_hz, title=title)
-
-    def __str__(self) -> str:
         lines = [f"{'#':>3} {'f_n (Hz)':>9} {'zeta':>7}  kind         dominant"]
         for i, r in enumerate(self.rows(), 1):
             kind = "pair" if r["oscillatory"] else "real pole"
             lines.append(f"{i:>3} {r['frequency_hz']:>9.3f} {r['zeta']:>7.3f}  {kind:<12} {r['dominant']}")
         return "\n".join(lines)
+
+    _units = {"pole": "1/s", "zeta": "-"}
+
+    def summary(self) -> str:
+        """One line: how many modes, pairs and real poles.
+
+        Returns
+        -------
+        str
+        """
+        osc = int(np.sum(self.oscillatory))
+        return (f"{len(self.poles)} damped modes: {osc} oscillatory pairs, {len(self.poles) - osc} real poles "
+                f"(eigenvector condition {self.condition:.3g})")
+
+
+def damped_modes_plot(result, *, ax=None, fig=None, full=False, band_hz=(0.1, 40.0), title=None):
+    """Pole map of the damped plant, zoomed on the 0.1-40 Hz modes, each labelled.
+
+    Parameters
+    ----------
+    result : DampedModes
+        The result to draw.
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw in; default a new figure.
+    fig : matplotlib.figure.Figure, optional
+        Figure to draw in when ``ax`` is not given (its first axes, or a new one).
+    full : bool, optional
+        Show every pole (default: the modes of ``band_hz``).
+    band_hz : (float, float), optional
+        Band of the zoom (Hz), default 0.1-40 Hz.
+    title : str, optional
+
+    Returns
+    -------
+    control.ControlPlot
+        Axes in rad/s, damping-ratio rays and natural-frequency arcs in
+        Hz, each pair labelled by dominant DOF and frequency.
+
+    Examples
+    --------
+    >>> from aircraft_ss import paper_model
+    >>> cplt = damped_modes(paper_model()).plot()
+    >>> cplt.axes[0, 0].get_xlabel()
+    'real part σ (rad/s)'
+    """
+    full = flag("full", full)
+    return result.pole_zero_map().plot(ax=ax, fig=fig, full=full, band_hz=band_hz, title=title)
 
 
 def damped_modes(model: Model, sys: control.StateSpace | None = None) -> DampedModes:
@@ -345,7 +370,7 @@ def damped_modes(model: Model, sys: control.StateSpace | None = None) -> DampedM
 
 
 @dataclass(frozen=True, eq=False)
-class FreeVibrationStudy:
+class FreeVibrationStudy(Result):
     """Free vibration from several initial displacements, undamped and damped.
 
     Attributes
@@ -389,69 +414,105 @@ class FreeVibrationStudy:
         r = self.runs[amplitude, damped]
         return float(np.abs(r.outputs[r.output_labels.index(output)]).max())
 
-    def plot(self, output: str, fig=None, *, title: str | None = None):
-        """Undamped (left) and damped (right) histories of one output.
-
-        Parameters
-        ----------
-        output : str
-            An output of the plant (``y_f``, ``theta`` ...).
-        fig : matplotlib.figure.Figure, optional
-            Figure to draw in; default a new one.
-        title : str, optional
-            Figure title (default the output in words).
-
-        Returns
-        -------
-        control.ControlPlot
-            Two axes (1 x 2). Each is in a unit chosen from its data (mm,
-            micrometres, mrad ...); they share one scale only when their
-            peaks are within a factor 10. Every curve's legend says its
-            initial displacement and whether it is damped.
-        """
-        import matplotlib.pyplot as plt
-
-        from ..plotting import STYLES, control_plot, display_scale
-
-        if output not in self.units:
-            raise ValueError(f"output: unknown signal {output!r}; have {', '.join(self.units)}")
-        peaks = [max(self.peak(output, a, d) for a in self.amplitudes) for d in (False, True)]
-        ratio = max(peaks) / max(min(peaks), 1e-300)
-        shared = ratio <= 10
-        if fig is None:
-            fig = plt.figure(figsize=(10, 3.3), layout="constrained")
-        axes = fig.subplots(1, 2, sharey=shared)
-        unit0 = self.units[output]
-        lines = []
-        both = np.concatenate([self.runs[a, d].outputs[self.runs[a, d].output_labels.index(output)]
-                               for a in self.amplitudes for d in (False, True)])
-        din_unit, din_scale = self._amp_unit()
-        for ax, damped in zip(axes, (False, True)):
-            data = [self.runs[a, damped].outputs[self.runs[a, damped].output_labels.index(output)]
-                    for a in self.amplitudes]
-            factor, unit = display_scale(both if shared else np.concatenate(data), unit0)
-            kind = "damped" if damped else "undamped"
-            mine = []
-            for k, (a, y) in enumerate(zip(self.amplitudes, data)):
-                color, ls, _ = STYLES[k % len(STYLES)]
-                mine.extend(ax.plot(self.runs[a, damped].time, factor * y, color=color, ls=ls,
-                                    lw=0.9, label=f"{self.dof}(0) = {a * din_scale:g} {din_unit}, "
-                                                  f"{kind}"))
-            lines.append(mine)
-            ax.set_title(kind + ("" if shared else f" (own scale; peak {factor * peaks[damped]:.3g} "
-                                                   f"{unit})"), fontsize="medium")
-            ax.set_xlabel("time (s)")
-            ax.set_ylabel(f"{self.words[output]} ({unit})")
-            ax.grid(alpha=0.3)
-            ax.legend(fontsize="small", loc="upper right")
-        fig.suptitle(title or f"free vibration: {self.words[output]}")
-        return control_plot(lines, np.array(axes).reshape(1, 2), fig)
-
     def _amp_unit(self):
         from ..plotting import display_scale
 
         factor, unit = display_scale(np.array(self.amplitudes), self.units.get(self.dof, "m"))
         return unit, factor
+
+    def table(self) -> list[dict]:
+        """One row per initial displacement and damping: the largest |output| of each output (its SI unit).
+
+        Returns
+        -------
+        list of dict
+        """
+        return [{"amplitude": float(a), "damped": d,
+                 **{o: self.peak(o, a, d) for o in self.units if o in self.runs[a, d].output_labels}}
+                for a in self.amplitudes for d in (False, True)]
+
+    @property
+    def _units(self):
+        return {"amplitude": "m or rad", **self.units}
+
+    def summary(self) -> str:
+        """One line: which DOF was displaced.
+
+        Returns
+        -------
+        str
+        """
+        return (f"free vibration from an initial {self.dof} displacement of "
+                f"{', '.join(f'{a:g}' for a in self.amplitudes)} (SI), undamped and damped; peak |output|")
+
+
+def free_vibration_study_plot(result, output, *, ax=None, fig=None, title=None):
+    """Undamped (left) and damped (right) histories of one output.
+
+    Parameters
+    ----------
+    result : FreeVibrationStudy
+        The result to draw.
+    output : str
+        An output of the plant (``y_f``, ``theta`` ...).
+    ax : sequence of two matplotlib.axes.Axes, optional
+        The axes to draw the undamped and the damped histories in.
+    fig : matplotlib.figure.Figure, optional
+        Figure to draw in; default a new one (or the figure of ``ax``).
+    title : str, optional
+        Figure title (default the output in words).
+
+    Returns
+    -------
+    control.ControlPlot
+        Two axes (1 x 2). Each is in a unit chosen from its data (mm,
+        micrometres, mrad ...); they share one scale only when their
+        peaks are within a factor 10. Every curve's legend says its
+        initial displacement and whether it is damped.
+    """
+    import matplotlib.pyplot as plt
+
+    from ..plotting import STYLES, control_plot, display_scale
+
+    if output not in result.units:
+        raise ValueError(f"output: unknown signal {output!r}; have {', '.join(result.units)}")
+    peaks = [max(result.peak(output, a, d) for a in result.amplitudes) for d in (False, True)]
+    ratio = max(peaks) / max(min(peaks), 1e-300)
+    shared = ratio <= 10
+    if ax is not None:
+        axes = list(np.ravel(np.asarray(ax, dtype=object)))
+        if len(axes) != 2:
+            raise ValueError(f"ax: the free-vibration plot draws two axes; got {len(axes)}")
+        fig = axes[0].figure
+    else:
+        if fig is None:
+            fig = plt.figure(figsize=(10, 3.3), layout="constrained")
+        axes = fig.subplots(1, 2, sharey=shared)
+    unit0 = result.units[output]
+    lines = []
+    both = np.concatenate([result.runs[a, d].outputs[result.runs[a, d].output_labels.index(output)]
+                           for a in result.amplitudes for d in (False, True)])
+    din_unit, din_scale = result._amp_unit()
+    for ax, damped in zip(axes, (False, True)):
+        data = [result.runs[a, damped].outputs[result.runs[a, damped].output_labels.index(output)]
+                for a in result.amplitudes]
+        factor, unit = display_scale(both if shared else np.concatenate(data), unit0)
+        kind = "damped" if damped else "undamped"
+        mine = []
+        for k, (a, y) in enumerate(zip(result.amplitudes, data)):
+            color, ls, _ = STYLES[k % len(STYLES)]
+            mine.extend(ax.plot(result.runs[a, damped].time, factor * y, color=color, ls=ls,
+                                lw=0.9, label=f"{result.dof}(0) = {a * din_scale:g} {din_unit}, "
+                                              f"{kind}"))
+        lines.append(mine)
+        ax.set_title(kind + ("" if shared else f" (own scale; peak {factor * peaks[damped]:.3g} "
+                                               f"{unit})"), fontsize="medium")
+        ax.set_xlabel("time (s)")
+        ax.set_ylabel(f"{result.words[output]} ({unit})")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize="small", loc="upper right")
+    fig.suptitle(title or f"free vibration: {result.words[output]}")
+    return control_plot(lines, np.array(axes).reshape(1, 2), fig)
 
 
 def free_vibration_study(model: Model, dof: str | None = None, amplitudes=(0.001, 0.002),

@@ -17,6 +17,7 @@ import numpy as np
 import scipy.linalg
 
 from .._checks import flag, positive
+from ..results import Result
 
 __all__ = ["ZERO_LIMIT", "PoleZeroMap", "channel_zeros", "pole_zero_map"]
 
@@ -85,7 +86,7 @@ def channel_zeros(system: control.StateSpace, limit: float = ZERO_LIMIT) -> np.n
 
 
 @dataclass(frozen=True)
-class PoleZeroMap:
+class PoleZeroMap(Result):
     """Poles and zeros of one system, each with its kind and (poles) its mode label.
 
     Attributes
@@ -131,34 +132,70 @@ class PoleZeroMap:
         keep = (np.asarray(self.pole_kinds) == "system") & (wn >= band_hz[0]) & (wn <= band_hz[1])
         return p[keep]
 
-    def plot(self, ax=None, *, full: bool = False, band_hz=(0.1, 40.0), title=None,
-             labels: bool = True):
-        """Pole-zero map, zoomed on the ride band unless ``full``.
+    _units = {"value": "rad/s", "zeta": "-"}
 
-        Parameters
-        ----------
-        ax : matplotlib.axes.Axes, optional
-            Axes to draw in; default a new figure.
-        full : bool, optional
-            Show all poles and zeros (default: the ``band_hz`` modes only).
-        band_hz : (float, float), optional
-            The band of the zoom (Hz), default 0.1-40 Hz.
-        title : str, optional
-        labels : bool, optional
-            Label the pole pairs by mode (default True).
+    def table(self) -> list[dict]:
+        """One row per pole and zero: its value (rad/s), natural frequency (Hz), damping ratio (-), kind and label.
 
         Returns
         -------
-        control.ControlPlot
-            Axes in rad/s, damping-ratio rays and natural-frequency arcs
-            labelled in Hz; see :func:`aircraft_ss.plotting.draw_pole_zero_map`.
+        list of dict
         """
-        full = flag("full", full)
-        labels = flag("labels", labels)
-        from ..plotting import draw_pole_zero_map
+        rows = []
+        for what, values, kinds, labels in (("pole", self.poles, self.pole_kinds, self.pole_labels),
+                                            ("zero", self.zeros, self.zero_kinds, ())):
+            for i, (p, k) in enumerate(zip(values, kinds)):
+                w = abs(complex(p))
+                rows.append({"what": what, "kind": k, "value": complex(p), "frequency_hz": w / (2 * np.pi),
+                             "zeta": -complex(p).real / w if w > 0 else None,
+                             "label": labels[i] if i < len(labels) else ""})
+        return rows
 
-        return draw_pole_zero_map(self, ax=ax, full=full, band_hz=band_hz, title=title,
-                                  labels=labels)
+    def summary(self) -> str:
+        """One line: the title and the counts.
+
+        Returns
+        -------
+        str
+        """
+        return f"{self.title}: {len(self.poles)} poles, {len(self.zeros)} finite zeros"
+
+
+def pole_zero_map_plot(result, *, ax=None, fig=None, full=False, band_hz=(0.1, 40.0), title=None, labels=True):
+    """Pole-zero map, zoomed on the ride band unless ``full``.
+
+    Parameters
+    ----------
+    result : PoleZeroMap
+        The result to draw.
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw in; default a new figure.
+    fig : matplotlib.figure.Figure, optional
+        Figure to draw in when ``ax`` is not given (its first axes, or a new one).
+    full : bool, optional
+        Show all poles and zeros (default: the ``band_hz`` modes only).
+    band_hz : (float, float), optional
+        The band of the zoom (Hz), default 0.1-40 Hz.
+    title : str, optional
+    labels : bool, optional
+        Label the pole pairs by mode (default True).
+
+    Returns
+    -------
+    control.ControlPlot
+        Axes in rad/s, damping-ratio rays and natural-frequency arcs
+        labelled in Hz; see :func:`aircraft_ss.plotting.draw_pole_zero_map`.
+    """
+    full = flag("full", full)
+    labels = flag("labels", labels)
+    if ax is None and fig is not None:        # a given figure: its first axes, or a new one
+        from ..results import plot_axes
+
+        ax = plot_axes(None, fig)
+    from ..plotting import draw_pole_zero_map
+
+    return draw_pole_zero_map(result, ax=ax, full=full, band_hz=band_hz, title=title,
+                              labels=labels)
 
 
 def _share(vectors: np.ndarray, rows: np.ndarray) -> np.ndarray:

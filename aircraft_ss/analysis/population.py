@@ -26,6 +26,7 @@ import numpy as np
 from ..algorithms.peaks import largest_peak
 from ..exceptions import ModelError
 from ..model.assembly import assemble
+from ..results import Result
 from .sweeps import as_description, solve_variants, sweep_design
 from .transmissibility import base_transmissibility
 
@@ -155,7 +156,7 @@ def seat_base_transmissibility(model, omega, response: str | None = None, *,
 
 
 @dataclass(frozen=True, eq=False)
-class PopulationResult:
+class PopulationResult(Result):
     """Natural frequencies and seat-to-head transmissibility of a sampled pilot population.
 
     Attributes
@@ -221,7 +222,13 @@ class PopulationResult:
                 "peak_frequency_hz": np.percentile(self.peak_frequency_hz, q),
                 "peak_gain": np.percentile(self.peak_gain, q)}
 
-    def __str__(self) -> str:
+    def text(self) -> str:
+        """The result as text (also ``str()``).
+
+        Returns
+        -------
+        str
+        """
         q = (5, 50, 95)
         p = self.percentiles(q)
         cvs = sorted(set(self.spread.values()))
@@ -239,46 +246,68 @@ class PopulationResult:
                      + "".join(f"{v:>10.3f}" for v in p["peak_gain"]))
         return "\n".join(lines)
 
-    def plot(self, bins: int = 30, axes=None, *, fig=None):
-        """Histograms of the transmissibility peak frequency and gain.
-
-        Parameters
-        ----------
-        bins : int, optional
-            Number of histogram bins (default 30).
-        axes : sequence of two matplotlib.axes.Axes, optional
-            Where to draw; a new figure is made if omitted.
-        fig : matplotlib.figure.Figure, optional
-            A figure to add the two axes to (instead of ``axes``).
+    def table(self) -> list[dict]:
+        """One row per quantity (natural frequencies, transmissibility peak): its 5, 50 and 95 % percentiles.
 
         Returns
         -------
-        control.ControlPlot
-            Axes (1 x 2): the histogram of the peak frequency (Hz) and that
-            of the peak gain (-), each with its 5, 50 and 95 % percentiles
-            marked.
+        list of dict
         """
-        import matplotlib.pyplot as plt
+        p = self.percentiles((5, 50, 95))
+        rows = [{"quantity": f"mode {i + 1}", "unit": "Hz", **dict(zip(("p5", "p50", "p95"), map(float, col)))}
+                for i, col in enumerate(p["frequencies_hz"].T)]
+        rows.append({"quantity": f"{self.head}/{self.seat} peak frequency", "unit": "Hz",
+                     **dict(zip(("p5", "p50", "p95"), map(float, p["peak_frequency_hz"])))})
+        rows.append({"quantity": f"{self.head}/{self.seat} peak gain", "unit": "-",
+                     **dict(zip(("p5", "p50", "p95"), map(float, p["peak_gain"])))})
+        return rows
 
-        from ..plotting import control_plot
 
-        if axes is None:
-            if fig is None:
-                fig = plt.figure(figsize=(9, 3.5), layout="constrained")
-            axes = fig.subplots(1, 2)
-        axes = np.asarray(axes).ravel()
-        lines = []
-        for ax, data, label in ((axes[0], self.peak_frequency_hz, "peak frequency (Hz)"),
-                                (axes[1], self.peak_gain, "peak gain |a_head / a_seat| (-)")):
-            mine = list(ax.hist(data, bins=bins, color="C0", alpha=0.8)[2])
-            for v, ls in zip(np.percentile(data, (5, 50, 95)), (":", "-", ":")):
-                mine.append(ax.axvline(v, color="k", ls=ls, lw=1))
-            ax.set_xlabel(label)
-            ax.set_ylabel("samples (count)")
-            ax.grid(alpha=0.3)
-            lines.append(mine)
-        axes[0].set_title(f"{self.head}/{self.seat} transmissibility, {self.n_samples} pilots")
-        return control_plot(lines, axes.reshape(1, 2), axes[0].figure)
+def population_result_plot(result, bins=30, axes=None, *, ax=None, fig=None):
+    """Histograms of the transmissibility peak frequency and gain.
+
+    Parameters
+    ----------
+    result : PopulationResult
+        The result to draw.
+    bins : int, optional
+        Number of histogram bins (default 30).
+    axes : sequence of two matplotlib.axes.Axes, optional
+        Where to draw; a new figure is made if omitted.
+    ax : sequence of two matplotlib.axes.Axes, optional
+        The same as ``axes`` (the keyword of every plot of the package).
+    fig : matplotlib.figure.Figure, optional
+        A figure to add the two axes to (instead of ``axes``).
+
+    Returns
+    -------
+    control.ControlPlot
+        Axes (1 x 2): the histogram of the peak frequency (Hz) and that
+        of the peak gain (-), each with its 5, 50 and 95 % percentiles
+        marked.
+    """
+    import matplotlib.pyplot as plt
+
+    from ..plotting import control_plot
+
+    axes = ax if axes is None else axes
+    if axes is None:
+        if fig is None:
+            fig = plt.figure(figsize=(9, 3.5), layout="constrained")
+        axes = fig.subplots(1, 2)
+    axes = np.asarray(axes).ravel()
+    lines = []
+    for ax, data, label in ((axes[0], result.peak_frequency_hz, "peak frequency (Hz)"),
+                            (axes[1], result.peak_gain, "peak gain |a_head / a_seat| (-)")):
+        mine = list(ax.hist(data, bins=bins, color="C0", alpha=0.8)[2])
+        for v, ls in zip(np.percentile(data, (5, 50, 95)), (":", "-", ":")):
+            mine.append(ax.axvline(v, color="k", ls=ls, lw=1))
+        ax.set_xlabel(label)
+        ax.set_ylabel("samples (count)")
+        ax.grid(alpha=0.3)
+        lines.append(mine)
+    axes[0].set_title(f"{result.head}/{result.seat} transmissibility, {result.n_samples} pilots")
+    return control_plot(lines, axes.reshape(1, 2), axes[0].figure)
 
 
 def _default_population(desc: Description, carriers: tuple[str, ...], links: tuple[str, ...]):

@@ -23,6 +23,7 @@ from ..model.conditioning import (
     free_motions,
 )
 from ..model.description import Description, parameter_matrix
+from ..results import Result
 
 __all__ = ['SweepResult', 'sweep', 'SweepDesign', 'as_description', 'sweep_design', 'solve_variants']
 
@@ -211,7 +212,7 @@ def sweep_design(desc: Description, params, what: str = "sweep variant") -> Swee
 
 
 @dataclass(frozen=True, eq=False)
-class SweepResult:
+class SweepResult(Result):
     """Natural frequencies (and more) of N variants of one model.
 
     Attributes
@@ -302,7 +303,9 @@ class SweepResult:
             mass-normalised: m or rad per unit modal coordinate),
             ``"mac"`` (N x n, -), each None if not computed, ``"timings"``
             (str -> s); and, only with ``damping_method="exact"``, ``"poles"``:
-            ``{"real": ..., "imag": ...}``, N x n x 2 nested lists (rad/s).
+            ``{"real": ..., "imag": ...}``, N x n x 2 nested lists (rad/s);
+            and, as every result's (:meth:`aircraft_ss.results.Result.to_dict`),
+            ``"type"``, ``"summary"``, ``"verdicts"``, ``"units"`` and ``"table"``.
             ``omega`` (rad/s) and ``dimensions`` are not included.
 
         Examples
@@ -335,9 +338,17 @@ class SweepResult:
         }
         if self.poles is not None:
             out["poles"] = {"real": self.poles.real.tolist(), "imag": self.poles.imag.tolist()}
+        # and what every result's to_dict has: type, summary, verdicts, units and rows
+        out.update(Result.to_dict(self))
         return out
 
-    def __str__(self) -> str:
+    def text(self) -> str:
+        """The result as text (also ``str()``).
+
+        Returns
+        -------
+        str
+        """
         how = "tracked by MAC" if self.tracked else "sorted by frequency"
         lines = [f"Modal sweep of {self.n_variants} variants"
                  + (f" of {self.model_name!r}" if self.model_name else "")
@@ -367,59 +378,88 @@ class SweepResult:
                             " (from the poles of the damped system)"))
         return "\n".join(lines)
 
-    def plot(self, param: str | None = None, modes=None, ax=None):
-        """Natural frequency (Hz) against a swept parameter.
-
-        Parameters
-        ----------
-        param : str, optional
-            Which swept name to put on the x axis (default: the first).
-        modes : list of int, optional
-            1-based columns to draw (default all).
-        ax : matplotlib.axes.Axes, optional
-            Axes to draw on; a new figure is made if omitted.
+    def table(self) -> list[dict]:
+        """One row per mode: its frequency (Hz) at the first and last variant, its range (and damping ratios).
 
         Returns
         -------
-        control.ControlPlot
-            One axes: natural frequency (Hz) against the parameter (its SI
-            unit); every mode its own colour and line style, labelled with
-            its dominant DOF (at the first variant), the legend beside the
-            axes.
+        list of dict
+            ``mode``, ``first_hz``, ``last_hz``, ``min_hz``, ``max_hz`` and,
+            where computed, ``zeta_min`` and ``zeta_max`` (-).
         """
-        import matplotlib.pyplot as plt
+        f = self.frequencies_hz
+        rows = []
+        for i in range(f.shape[1]):
+            row = {"mode": i + 1, "first_hz": float(f[0, i]), "last_hz": float(f[-1, i]),
+                   "min_hz": float(f[:, i].min()), "max_hz": float(f[:, i].max())}
+            if self.damping_ratios is not None:
+                row["zeta_min"] = float(self.damping_ratios[:, i].min())
+                row["zeta_max"] = float(self.damping_ratios[:, i].max())
+            rows.append(row)
+        return rows
 
-        from ..plotting import control_plot
 
-        param = next(iter(self.params)) if param is None else param
-        if param not in self.params:
-            raise ValueError(f"param {param!r} was not swept; swept are {', '.join(self.params)}")
-        n = self.omega.shape[1]
-        modes = list(range(1, n + 1)) if modes is None else list(modes)
-        for m in modes:
-            if not 1 <= m <= n:
-                raise ValueError(f"mode {m} out of range 1..{n}")
-        x = self.params[param]
-        ordered = self.n_variants > 1 and (np.all(np.diff(x) > 0) or np.all(np.diff(x) < 0))
-        if ax is None:
-            _, ax = plt.subplots(figsize=(8.5, 4.5), layout="constrained")
-        colors = plt.get_cmap("tab20")(np.linspace(0, 1, 20))
-        dashes = ("-", "--", "-.", ":")
-        lines = []
-        for k, m in enumerate(modes):
-            c = colors[(2 * k) % 20 if k < 10 else (2 * k + 1) % 20]
-            style = dict(lw=1.5, ls=dashes[k % 4]) if ordered else dict(ls="none", marker=".", ms=3)
-            dof = f" ({self.dominant[m - 1]})" if self.dominant else ""
-            lines.extend(ax.plot(x, self.frequencies_hz[:, m - 1], color=c,
-                                 label=f"mode {m}{dof}", **style))
-        ax.set_xlabel(f"{param} ({UNITS[self.dimensions[param]]})")
-        ax.set_ylabel("natural frequency (Hz)")
-        ax.set_title("tracked modes" if self.tracked else "modes sorted by frequency")
-        ax.grid(alpha=0.3)
-        legend = None
-        if len(modes) <= 24:
-            legend = ax.legend(fontsize="small", loc="upper left", bbox_to_anchor=(1.01, 1.0))
-        return control_plot([lines], [[ax]], ax.figure, legend)
+def sweep_result_plot(result, param=None, modes=None, *, ax=None, fig=None):
+    """Natural frequency (Hz) against a swept parameter.
+
+    Parameters
+    ----------
+    result : SweepResult
+        The result to draw.
+    param : str, optional
+        Which swept name to put on the x axis (default: the first).
+    modes : list of int, optional
+        1-based columns to draw (default all).
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw on; a new figure is made if omitted.
+    fig : matplotlib.figure.Figure, optional
+        Figure to draw in when ``ax`` is not given (its first axes, or a new one).
+
+    Returns
+    -------
+    control.ControlPlot
+        One axes: natural frequency (Hz) against the parameter (its SI
+        unit); every mode its own colour and line style, labelled with
+        its dominant DOF (at the first variant), the legend beside the
+        axes.
+    """
+    if ax is None and fig is not None:        # a given figure: its first axes, or a new one
+        from ..results import plot_axes
+
+        ax = plot_axes(None, fig)
+    import matplotlib.pyplot as plt
+
+    from ..plotting import control_plot
+
+    param = next(iter(result.params)) if param is None else param
+    if param not in result.params:
+        raise ValueError(f"param {param!r} was not swept; swept are {', '.join(result.params)}")
+    n = result.omega.shape[1]
+    modes = list(range(1, n + 1)) if modes is None else list(modes)
+    for m in modes:
+        if not 1 <= m <= n:
+            raise ValueError(f"mode {m} out of range 1..{n}")
+    x = result.params[param]
+    ordered = result.n_variants > 1 and (np.all(np.diff(x) > 0) or np.all(np.diff(x) < 0))
+    if ax is None:
+        _, ax = plt.subplots(figsize=(8.5, 4.5), layout="constrained")
+    colors = plt.get_cmap("tab20")(np.linspace(0, 1, 20))
+    dashes = ("-", "--", "-.", ":")
+    lines = []
+    for k, m in enumerate(modes):
+        c = colors[(2 * k) % 20 if k < 10 else (2 * k + 1) % 20]
+        style = dict(lw=1.5, ls=dashes[k % 4]) if ordered else dict(ls="none", marker=".", ms=3)
+        dof = f" ({result.dominant[m - 1]})" if result.dominant else ""
+        lines.extend(ax.plot(x, result.frequencies_hz[:, m - 1], color=c,
+                             label=f"mode {m}{dof}", **style))
+    ax.set_xlabel(f"{param} ({UNITS[result.dimensions[param]]})")
+    ax.set_ylabel("natural frequency (Hz)")
+    ax.set_title("tracked modes" if result.tracked else "modes sorted by frequency")
+    ax.grid(alpha=0.3)
+    legend = None
+    if len(modes) <= 24:
+        legend = ax.legend(fontsize="small", loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    return control_plot([lines], [[ax]], ax.figure, legend)
 
 
 def solve_variants(design: SweepDesign, a: Assembly, vectors: bool, what: str = "sweep variant",

@@ -15,6 +15,7 @@ from ..algorithms.peaks import find_peaks
 from ..algorithms.signals import subsystem
 from ..excitation.inputs import runway_frequency_response, runway_system
 from ..model.naming import floor_outputs
+from ..results import Result
 
 if TYPE_CHECKING:
     from ..model.core import Model
@@ -146,7 +147,7 @@ def base_transmissibility(M, C, K, i_base: int, i_carried, i_response: int, omeg
 
 
 @dataclass(frozen=True)
-class Transmissibility:
+class Transmissibility(Result):
     """A transmissibility, its peaks and, where it is one, its transfer function.
 
     Attributes
@@ -193,7 +194,13 @@ class Transmissibility:
         """Magnitude of the response (units of :attr:`units`)."""
         return np.abs(np.asarray(self.response.complex).reshape(-1))
 
-    def __str__(self) -> str:
+    def text(self) -> str:
+        """The result as text (also ``str()``).
+
+        Returns
+        -------
+        str
+        """
         f = self.frequencies_hz
         lines = [f"{self.name} transmissibility, {self.units}, {f[0]:.3g}-{f[-1]:.3g} Hz"]
         if self.note:
@@ -209,48 +216,6 @@ class Transmissibility:
     def label(self) -> str:
         """The title in words (:attr:`title`, else :attr:`name`)."""
         return self.title or f"{self.name} transmissibility"
-
-    def plot(self, fig=None, *, ax=None, others=(), labels=None, title=None, phase=True):
-        """Bode plot in Hz: magnitude with its unit, and phase (deg).
-
-        Parameters
-        ----------
-        fig : matplotlib.figure.Figure, optional
-            Figure to draw in; default a new one.
-        ax : matplotlib.axes.Axes or array of two, optional
-            Magnitude and phase axes to draw in; one Axes draws the
-            magnitude only.
-        others : sequence of Transmissibility, optional
-            More curves of the same units for the same figure.
-        labels : sequence of str, optional
-            Legend labels (default the titles).
-        title : str, optional
-            Figure title (default this one's title).
-        phase : bool, optional
-            Draw the phase panel (default True).
-
-        Returns
-        -------
-        control.ControlPlot
-            See :func:`aircraft_ss.plotting.bode`: the phases of all curves
-            on consistent branches, curves told apart by line style.
-        """
-        phase = flag("phase", phase)
-        from ..plotting import bode
-
-        if ax is not None and np.size(np.asarray(ax, dtype=object)) == 1:
-            phase = False
-        curves = [self, *others]
-        bad = [c.name for c in curves if c.units != self.units]
-        if bad:
-            raise ValueError(f"others: {bad[0]!r} is in different units from {self.units}")
-        labels = [c.label for c in curves] if labels is None else list(labels)
-        out, inp = self.response.output_labels[0], self.response.input_labels[0]
-        return bode([(c.frequencies_hz, np.asarray(c.response.complex).reshape(-1), lab)
-                     for c, lab in zip(curves, labels)],
-                    magnitude_label=f"|{out} / {inp}| ({_pretty(self.units)})",
-                    title=title or (self.label if not others else None), fig=fig, ax=ax,
-                    phase=phase)
 
     def pole_zero_plot(self, ax=None, *, full: bool = False, band_hz=(0.1, 40.0), title=None):
         """Pole-zero map of :attr:`system`, zoomed on the 0.1-40 Hz modes.
@@ -285,7 +250,67 @@ class Transmissibility:
         from .polezero import pole_zero_map
 
         pz = self.map if self.map is not None else pole_zero_map(self.system, title=self.label)
-        return pz.plot(ax, full=full, band_hz=band_hz, title=title)
+        return pz.plot(ax=ax, full=full, band_hz=band_hz, title=title)
+
+    def table(self) -> list[dict]:
+        """One row per resonance peak: frequency (Hz) and gain (the transmissibility's units).
+
+        Returns
+        -------
+        list of dict
+        """
+        rows = [{"peak": k, "frequency_hz": p.frequency_hz, "gain": p.gain}
+                for k, p in enumerate(self.peaks, start=1)]
+        return rows or [{"peak": None, "frequency_hz": None, "gain": float(self.magnitude.max())}]
+
+    @property
+    def _units(self):
+        return {"gain": self.units}
+
+
+def transmissibility_plot(result, *, ax=None, fig=None, others=(), labels=None, title=None, phase=True):
+    """Bode plot in Hz: magnitude with its unit, and phase (deg).
+
+    Parameters
+    ----------
+    result : Transmissibility
+        The result to draw.
+    fig : matplotlib.figure.Figure, optional
+        Figure to draw in; default a new one.
+    ax : matplotlib.axes.Axes or array of two, optional
+        Magnitude and phase axes to draw in; one Axes draws the
+        magnitude only.
+    others : sequence of Transmissibility, optional
+        More curves of the same units for the same figure.
+    labels : sequence of str, optional
+        Legend labels (default the titles).
+    title : str, optional
+        Figure title (default this one's title).
+    phase : bool, optional
+        Draw the phase panel (default True).
+
+    Returns
+    -------
+    control.ControlPlot
+        See :func:`aircraft_ss.plotting.bode`: the phases of all curves
+        on consistent branches, curves told apart by line style.
+    """
+    phase = flag("phase", phase)
+    from ..plotting import bode
+
+    if ax is not None and np.size(np.asarray(ax, dtype=object)) == 1:
+        phase = False
+    curves = [result, *others]
+    bad = [c.name for c in curves if c.units != result.units]
+    if bad:
+        raise ValueError(f"others: {bad[0]!r} is in different units from {result.units}")
+    labels = [c.label for c in curves] if labels is None else list(labels)
+    out, inp = result.response.output_labels[0], result.response.input_labels[0]
+    return bode([(c.frequencies_hz, np.asarray(c.response.complex).reshape(-1), lab)
+                 for c, lab in zip(curves, labels)],
+                magnitude_label=f"|{out} / {inp}| ({_pretty(result.units)})",
+                title=title or (result.label if not others else None), fig=fig, ax=ax,
+                phase=phase)
 
 
 def _pretty(units: str) -> str:

@@ -7,11 +7,12 @@ import numpy as np
 from .._checks import positive
 from ..model.core import Model
 from ..model.shipped import flexible_model, rigid_counterpart
+from ..results import Result
 
 __all__ = ['cabin_comfort_map', 'CabinMap', 'stiffness_sweep', 'StiffnessSweep']
 
 
-class CabinMap:
+class CabinMap(Result):
     """Seat ``a_w`` of every occupant on a random runway, flexible against rigid fuselage.
 
     Parameters
@@ -48,8 +49,48 @@ class CabinMap:
             rows.append(f"| {o} | " + " | ".join(cells) + f" | {comfort_label(self.flexible[cohs[-1]][o])} |")
         return "\n".join(rows)
 
-    def __str__(self) -> str:
+    def text(self) -> str:
+        """The result as text (also ``str()``).
+
+        Returns
+        -------
+        str
+        """
         return self.markdown()
+
+    _units = {k: "m/s^2" for k in ("rigid_one_track", "flexible_one_track", "rigid_isotropic",
+                                      "flexible_isotropic")}
+
+    def table(self) -> list[dict]:
+        """One row per occupant: seat a_w (m/s^2) on the rigid and the flexible fuselage per track coherence.
+
+        Returns
+        -------
+        list of dict
+        """
+        from .iso2631 import comfort_label
+
+        cohs = list(self.flexible)
+        rows = []
+        for o in self.occupants:
+            row = {"occupant": o}
+            for c in cohs:
+                key = "one_track" if c == "identical" else c
+                row[f"rigid_{key}"] = float(self.rigid[c][o])
+                row[f"flexible_{key}"] = float(self.flexible[c][o])
+            row["comfort"] = comfort_label(self.flexible[cohs[-1]][o])
+            rows.append(row)
+        return rows
+
+    def summary(self) -> str:
+        """One line: the runway and the fuselages compared.
+
+        Returns
+        -------
+        str
+        """
+        return (f"seat a_w of {len(self.occupants)} occupants, flexible against rigid fuselage, "
+                f"ISO 8608 class {self.roughness_class} at {self.speed:g} m/s")
 
 
 def cabin_comfort_map(model: Model | None = None, roughness_class: str = "C", speed: float = 10.0,
@@ -90,7 +131,7 @@ def cabin_comfort_map(model: Model | None = None, roughness_class: str = "C", sp
     return CabinMap([o.name for o in occ], res["flexible"], res["rigid"], roughness_class, speed)
 
 
-class StiffnessSweep:
+class StiffnessSweep(Result):
     """An occupant's seat ``a_w`` against the fuselage bending stiffness.
 
     Parameters
@@ -144,6 +185,32 @@ class StiffnessSweep:
             rows.append(f"| {f:.3g} | {e:.3g} | {fb:.2f} | {a:.3f} | {a / self.rigid_a_w - 1:+.1%} |")
         rows.append(f"| rigid | - | - | {self.rigid_a_w:.3f} | 0 |")
         return "\n".join(rows)
+
+    _units = {"EI": "N*m^2", "a_w": "m/s^2", "factor": "-", "over_rigid": "-"}
+
+    def table(self) -> list[dict]:
+        """One row per swept stiffness, then the rigid fuselage's.
+
+        Returns
+        -------
+        list of dict
+        """
+        rows = [{"factor": float(f), "EI": float(e), "first_bending_hz": float(fb), "a_w": float(a),
+                 "over_rigid": float(a / self.rigid_a_w - 1)}
+                for f, e, fb, a in zip(self.factors, self.EI, self.first_bending_hz, self.a_w)]
+        rows.append({"factor": None, "EI": None, "first_bending_hz": None, "a_w": self.rigid_a_w,
+                     "over_rigid": 0.0})
+        return rows
+
+    def summary(self) -> str:
+        """One line: whose seat, and the stiffness it needs.
+
+        Returns
+        -------
+        str
+        """
+        return (f"{self.occupant} seat a_w against the fuselage bending stiffness: within "
+                f"{self.tolerance:.0%} of the rigid fuselage from EI x {self.required_factor:.3g}")
 
 
 #: Default factors on the shipped bending stiffness of :func:`stiffness_sweep` (read-only).

@@ -11,6 +11,7 @@ import numpy as np
 from scipy import integrate
 
 from .._checks import non_negative, number, time_grid, uniform_grid
+from ..results import Result
 from .weightings import _HEALTH_K, _canonical_name, _check_signal, _gain, running_rms, weighted_response
 
 __all__ = ['sampling_loss', 'COMFORT_SCALE', 'HGCZ_LOWER_8H', 'HGCZ_UPPER_8H', 'HGCZ_B2_LOWER_8H', 'HGCZ_B2_UPPER_8H',
@@ -18,7 +19,7 @@ __all__ = ['sampling_loss', 'COMFORT_SCALE', 'HGCZ_LOWER_8H', 'HGCZ_UPPER_8H', '
 
 
 @dataclass(frozen=True)
-class ComfortResult:
+class ComfortResult(Result):
     """Weighted metrics of one acceleration record (ISO 2631-1).
 
     Attributes
@@ -93,7 +94,13 @@ class ComfortResult:
         d = self.a_w * self.duration ** 0.25
         return self.vdv / d if d > 0 else None
 
-    def __str__(self):
+    def text(self) -> str:
+        """The result as text (also ``str()``).
+
+        Returns
+        -------
+        str
+        """
         if self.a_w == 0:
             return "\n".join([
                 f"ISO 2631-1 evaluation ({self.weighting}, T = {self.duration:.4g} s)",
@@ -137,50 +144,6 @@ class ComfortResult:
             parts.append(f"eq. {eq} {lo:.3g}-{hi:.3g} m/s^2 "
                          f"({health_zone(self.health_k * self.a_w, self.exposure, eq)})")
         return "  zones         " + "; ".join(parts) + " (ISO 2631-1 Annex B, Fig. B.1)"
-
-    def plot(self, ax=None):
-        """The running r.m.s. (MTVV history) with the MTVV marked.
-
-        Parameters
-        ----------
-        ax : matplotlib.axes.Axes, optional
-            Axes to draw in; a new figure is made if omitted.
-
-        Returns
-        -------
-        control.ControlPlot
-            One axes, time (s) against acceleration (m/s^2): the weighted
-            signal (faint), its 1 s running r.m.s. (eq. (4)), the MTVV marked
-            where it occurs, ``a_w`` as a dashed line and the end of the
-            settling time, if any, as a vertical line.
-        """
-        from ..plotting import control_plot, new_axes
-
-        ax = new_axes(ax, figsize=(9, 4.4))
-        lines = []
-        if self.response is not None:
-            lines.extend(ax.plot(self.response.time, np.asarray(self.response.outputs).ravel(),
-                                 lw=0.4, color="0.7",
-                                 label=f"{self.weighting}-weighted acceleration"))
-        if self.running is not None:
-            t0, r = self.running.time, np.asarray(self.running.outputs).ravel()
-            lines.extend(ax.plot(t0, r, color="C0", lw=1.4, label="1 s running r.m.s. a_w(t0)"))
-            k = int(np.argmax(r))
-            lines.extend(ax.plot([t0[k]], [r[k]], "v", color="C3", ms=9,
-                                 label=f"MTVV = {self.mtvv:.3g} m/s² at t0 = {t0[k]:.3g} s"))
-        if self.settle and self.response is not None:
-            lines.append(ax.axvline(self.response.time[0] + self.settle, color="0.5",
-                                    lw=0.8, label=f"end of {self.settle:g} s settling"))
-        lines.append(ax.axhline(self.a_w, ls="--", color="k",
-                                label=f"a_w = {self.a_w:.3g} m/s² ({self.comfort})"))
-        ax.set_xlabel("time (s)")
-        ax.set_ylabel(f"{self.weighting}-weighted acceleration (m/s²)")
-        ax.set_title(f"ISO 2631-1 running r.m.s. (MTVV/a_w = {self.mtvv_ratio:.2f})",
-                     fontsize="medium")
-        ax.grid(alpha=0.3)
-        legend = ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=3,
-                           fontsize="small")
-        return control_plot([lines], [[ax]], ax.figure, legend)
 
     def third_octave(self):
         """One-third-octave band r.m.s. of the evaluated record, unweighted and weighted.
@@ -251,6 +214,71 @@ class ComfortResult:
         ax.grid(True, which="both", alpha=0.3)
         legend = ax.legend(loc="lower left", fontsize="small")
         return control_plot([lines], [[ax]], ax.figure, legend)
+
+    _units = {"a_w": "m/s^2", "mtvv": "m/s^2", "vdv": "m/s^1.75", "peak": "m/s^2", "crest_factor": "-",
+              "duration": "s", "settle": "s", "exposure": "s", "health_k": "-"}
+
+    def verdicts(self) -> list[str]:
+        """The comfort label (Annex C), the health zone (Annex B) where an exposure was given, the advice.
+
+        Returns
+        -------
+        list of str
+        """
+        out = [f"comfort: {self.comfort} (ISO 2631-1 Annex C)"]
+        if self.health is not None:
+            out.append(f"health: {self.health} the caution zone (ISO 2631-1 Annex B)")
+        return out + list(self.advice)
+
+
+def comfort_result_plot(result, *, ax=None, fig=None):
+    """The running r.m.s. (MTVV history) with the MTVV marked.
+
+    Parameters
+    ----------
+    result : ComfortResult
+        The result to draw.
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw in; a new figure is made if omitted.
+    fig : matplotlib.figure.Figure, optional
+        Figure to draw in when ``ax`` is not given (its first axes, or a new one).
+
+    Returns
+    -------
+    control.ControlPlot
+        One axes, time (s) against acceleration (m/s^2): the weighted
+        signal (faint), its 1 s running r.m.s. (eq. (4)), the MTVV marked
+        where it occurs, ``a_w`` as a dashed line and the end of the
+        settling time, if any, as a vertical line.
+    """
+    from ..plotting import control_plot
+    from ..results import plot_axes
+
+    ax = plot_axes(ax, fig, figsize=(9, 4.4))
+    lines = []
+    if result.response is not None:
+        lines.extend(ax.plot(result.response.time, np.asarray(result.response.outputs).ravel(),
+                             lw=0.4, color="0.7",
+                             label=f"{result.weighting}-weighted acceleration"))
+    if result.running is not None:
+        t0, r = result.running.time, np.asarray(result.running.outputs).ravel()
+        lines.extend(ax.plot(t0, r, color="C0", lw=1.4, label="1 s running r.m.s. a_w(t0)"))
+        k = int(np.argmax(r))
+        lines.extend(ax.plot([t0[k]], [r[k]], "v", color="C3", ms=9,
+                             label=f"MTVV = {result.mtvv:.3g} m/s² at t0 = {t0[k]:.3g} s"))
+    if result.settle and result.response is not None:
+        lines.append(ax.axvline(result.response.time[0] + result.settle, color="0.5",
+                                lw=0.8, label=f"end of {result.settle:g} s settling"))
+    lines.append(ax.axhline(result.a_w, ls="--", color="k",
+                            label=f"a_w = {result.a_w:.3g} m/s² ({result.comfort})"))
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel(f"{result.weighting}-weighted acceleration (m/s²)")
+    ax.set_title(f"ISO 2631-1 running r.m.s. (MTVV/a_w = {result.mtvv_ratio:.2f})",
+                 fontsize="medium")
+    ax.grid(alpha=0.3)
+    legend = ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=3,
+                       fontsize="small")
+    return control_plot([lines], [[ax]], ax.figure, legend)
 
 
 def third_octave_bands(t, a, f_range=(0.5, 80.0)):

@@ -17,6 +17,7 @@ from ..exceptions import ModelError
 from ..excitation.inputs import delayed_runway_response, runway_geometry
 from ..excitation.profiles import iso8608_level, iso8608_psd
 from ..excitation.tracks import track_coherence
+from ..results import Result
 from . import iso2631 as comfort
 from . import weightings
 
@@ -201,7 +202,7 @@ def _rms(psd, f) -> float:
 
 
 @dataclass(frozen=True)
-class ModeShare:
+class ModeShare(Result):
     """Share of one mode of the damped plant in a mean-square response.
 
     Attributes
@@ -248,7 +249,13 @@ class ModeShare:
             return f"#{self.number} {self.dominant} pair, {self.damped_frequency_hz:.2f} Hz"
         return f"#{self.number} {self.dominant} real pole, {self.frequency_hz:.2f} Hz"
 
-    def __str__(self) -> str:
+    def text(self) -> str:
+        """The result as text (also ``str()``).
+
+        Returns
+        -------
+        str
+        """
         return f"{self.label}: {100 * self.share:.1f}%"
 
 
@@ -305,7 +312,7 @@ def _mode_shares(model, modes, f, speed, weight, output, H, attribution):
 
 
 @dataclass(frozen=True, eq=False)
-class RandomRunwayResult:
+class RandomRunwayResult(Result):
     """Response spectra and r.m.s. values of a taxi run on a random runway.
 
     Attributes
@@ -386,7 +393,13 @@ class RandomRunwayResult:
         """The mode with the largest share in the first output's mean square."""
         return max(self.mode_shares, key=lambda m: m.share)
 
-    def __str__(self) -> str:
+    def text(self) -> str:
+        """The result as text (also ``str()``).
+
+        Returns
+        -------
+        str
+        """
         w = self.weighting or "none"
         lines = [f"Random runway: ISO 8608 class {self.roughness_class} at {self.speed:g} m/s "
                  f"(one track, {self.band[0]:g}-{self.band[1]:g} Hz, weighting {w})",
@@ -405,61 +418,92 @@ class RandomRunwayResult:
         lines.append(f"  dominant mode in {self.outputs[0]} ({self.attribution}): {dom}")
         return "\n".join(lines)
 
-    def plot(self, ax=None, output=None):
-        """Plot the weighted PSD of the seat acceleration, natural frequencies marked.
-
-        Parameters
-        ----------
-        ax : matplotlib.axes.Axes, optional
-            Axes to draw in (default: a new figure).
-        output : str, optional
-            Output to draw (default the occupant's seat acceleration if
-            evaluated, else the first).
+    def table(self) -> list[dict]:
+        """One row per output: r.m.s. and weighted r.m.s. in the output's unit.
 
         Returns
         -------
-        control.ControlPlot
-            One axes: log-log PSD ((m/s^2)^2/Hz, or unit^2/Hz) against frequency (Hz):
-            weighted (solid) and unweighted (dashed), the undamped natural
-            frequencies as grey dashed lines, the damped pairs' frequencies
-            as dotted lines labelled with their dominant DOF, and the band
-            where ``|Wk| >= 1`` shaded.
+        list of dict
         """
-        import matplotlib.pyplot as plt
+        return [{"output": o, "unit": "m/s^2" if o.endswith("_ddot") else "m", "rms": float(self.rms[o]),
+                 "weighted_rms": None if self.weighted_rms.get(o) is None else float(self.weighted_rms[o])}
+                for o in self.outputs]
 
-        if output is None:
-            output = self.seat_output if self.seat_output in self.outputs else self.outputs[0]
-        if output not in self.outputs:
-            raise ValueError(f"output {output!r} was not evaluated; choose one of {self.outputs}")
-        if ax is None:
-            _, ax = plt.subplots(layout="constrained")
-        f = self.frequency_hz
-        if output in self.weighted_psd:
-            ax.loglog(f, self.weighted_psd[output], label=f"{self.weighting}-weighted {output}")
-        ax.loglog(f, self.psd[output], "--", lw=0.8, label=f"unweighted {output}")
-        lo, hi = weightings.band_of_max_sensitivity("Wk")
-        ax.axvspan(lo, hi, color="C2", alpha=0.1, label=f"|Wk| ≥ 1 ({lo:.2f}-{hi:.2f} Hz)")
-        for k, fn in enumerate(self.natural_frequencies_hz):
-            ax.axvline(fn, color="0.6", ls="--", lw=0.7,
-                       label="undamped natural frequencies" if k == 0 else None)
-        first = True
-        for m in self.mode_shares:
-            if m.kind == "pair" and self.band[0] <= m.damped_frequency_hz <= self.band[1]:
-                ax.axvline(m.damped_frequency_hz, color="C3", ls=":", lw=1.0,
-                           label="damped pairs" if first else None)
-                ax.annotate(m.dominant, (m.damped_frequency_hz, 1.0), xycoords=("data", "axes fraction"),
-                            xytext=(2, -4), textcoords="offset points", fontsize=8, color="C3",
-                            rotation=90, va="top")
-                first = False
-        ax.set_xlim(*self.band)
-        ax.set_xlabel("frequency (Hz)")
-        unit = "(m/s²)²/Hz" if output.endswith("_ddot") else "unit²/Hz"
-        ax.set_ylabel(f"PSD of {output} ({unit})")
-        ax.set_title(f"ISO 8608 class {self.roughness_class}, {self.speed:g} m/s")
-        legend = ax.legend(loc="lower left", fontsize=8)
-        from ..plotting import control_plot
+    def verdicts(self) -> list[str]:
+        """The seat's ISO 2631-1 a_w and its Annex C label.
 
-        return control_plot([list(ax.lines)], [[ax]], ax.figure, legend)
+        Returns
+        -------
+        list of str
+        """
+        if self.a_w is None:
+            return []
+        return [f"seat a_w = {self.a_w:.3g} m/s^2: {self.comfort} (ISO 2631-1 Annex C)"]
+
+
+def random_runway_result_plot(result, output=None, *, ax=None, fig=None):
+    """Plot the weighted PSD of the seat acceleration, natural frequencies marked.
+
+    Parameters
+    ----------
+    result : RandomRunwayResult
+        The result to draw.
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw in (default: a new figure).
+    fig : matplotlib.figure.Figure, optional
+        Figure to draw in when ``ax`` is not given (its first axes, or a new one).
+    output : str, optional
+        Output to draw (default the occupant's seat acceleration if
+        evaluated, else the first).
+
+    Returns
+    -------
+    control.ControlPlot
+        One axes: log-log PSD ((m/s^2)^2/Hz, or unit^2/Hz) against frequency (Hz):
+        weighted (solid) and unweighted (dashed), the undamped natural
+        frequencies as grey dashed lines, the damped pairs' frequencies
+        as dotted lines labelled with their dominant DOF, and the band
+        where ``|Wk| >= 1`` shaded.
+    """
+    if ax is None and fig is not None:        # a given figure: its first axes, or a new one
+        from ..results import plot_axes
+
+        ax = plot_axes(None, fig)
+    import matplotlib.pyplot as plt
+
+    if output is None:
+        output = result.seat_output if result.seat_output in result.outputs else result.outputs[0]
+    if output not in result.outputs:
+        raise ValueError(f"output {output!r} was not evaluated; choose one of {result.outputs}")
+    if ax is None:
+        _, ax = plt.subplots(layout="constrained")
+    f = result.frequency_hz
+    if output in result.weighted_psd:
+        ax.loglog(f, result.weighted_psd[output], label=f"{result.weighting}-weighted {output}")
+    ax.loglog(f, result.psd[output], "--", lw=0.8, label=f"unweighted {output}")
+    lo, hi = weightings.band_of_max_sensitivity("Wk")
+    ax.axvspan(lo, hi, color="C2", alpha=0.1, label=f"|Wk| ≥ 1 ({lo:.2f}-{hi:.2f} Hz)")
+    for k, fn in enumerate(result.natural_frequencies_hz):
+        ax.axvline(fn, color="0.6", ls="--", lw=0.7,
+                   label="undamped natural frequencies" if k == 0 else None)
+    first = True
+    for m in result.mode_shares:
+        if m.kind == "pair" and result.band[0] <= m.damped_frequency_hz <= result.band[1]:
+            ax.axvline(m.damped_frequency_hz, color="C3", ls=":", lw=1.0,
+                       label="damped pairs" if first else None)
+            ax.annotate(m.dominant, (m.damped_frequency_hz, 1.0), xycoords=("data", "axes fraction"),
+                        xytext=(2, -4), textcoords="offset points", fontsize=8, color="C3",
+                        rotation=90, va="top")
+            first = False
+    ax.set_xlim(*result.band)
+    ax.set_xlabel("frequency (Hz)")
+    unit = "(m/s²)²/Hz" if output.endswith("_ddot") else "unit²/Hz"
+    ax.set_ylabel(f"PSD of {output} ({unit})")
+    ax.set_title(f"ISO 8608 class {result.roughness_class}, {result.speed:g} m/s")
+    legend = ax.legend(loc="lower left", fontsize=8)
+    from ..plotting import control_plot
+
+    return control_plot([list(ax.lines)], [[ax]], ax.figure, legend)
 
 
 def random_runway_rms(model, roughness_class, speed, outputs=None, weighting="Wk",
@@ -593,7 +637,7 @@ def random_runway_rms(model, roughness_class, speed, outputs=None, weighting="Wk
 
 
 @dataclass(frozen=True, eq=False)
-class TwoTrackResult:
+class TwoTrackResult(Result):
     """R.m.s. responses to a taxi on two random runway tracks (spectral).
 
     Attributes
@@ -634,13 +678,39 @@ class TwoTrackResult:
     rho: np.ndarray
     psd: dict
 
-    def __str__(self) -> str:
+    def text(self) -> str:
+        """The result as text (also ``str()``).
+
+        Returns
+        -------
+        str
+        """
         lines = [f"two tracks {self.separation:g} m apart ({self.coherence}), ISO 8608 class "
                  f"{self.roughness_class} at {self.speed:g} m/s"]
         for o in self.outputs:
             w = self.weighted_rms.get(o)
             lines.append(f"  {o:<24} r.m.s. {self.rms[o]:.4g}" + (f", weighted {w:.4g}" if w else ""))
         return "\n".join(lines)
+
+    def table(self) -> list[dict]:
+        """One row per output: r.m.s. and weighted r.m.s. in the output's unit.
+
+        Returns
+        -------
+        list of dict
+        """
+        return [{"output": o, "unit": "m/s^2" if o.endswith("_ddot") else "m", "rms": float(self.rms[o]),
+                 "weighted_rms": None if self.weighted_rms.get(o) is None else float(self.weighted_rms[o])}
+                for o in self.outputs]
+
+    def verdicts(self) -> list[str]:
+        """The first output's a_w and its Annex C label.
+
+        Returns
+        -------
+        list of str
+        """
+        return [] if self.a_w is None else [f"a_w = {self.a_w:.3g} m/s^2: {self.comfort} (ISO 2631-1 Annex C)"]
 
 
 def two_track_rms(model, roughness_class, speed, outputs=None, weighting="Wk", band=_BAND,

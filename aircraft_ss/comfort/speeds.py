@@ -9,6 +9,7 @@ import numpy as np
 
 from .._checks import check_speed
 from ..analysis.freevibration import damped_modes
+from ..results import Result
 from . import iso2631 as comfort
 from .randomrunway import (
     _BAND,
@@ -31,7 +32,7 @@ __all__ = ['SpeedSweepResult', 'comfort_speed_sweep', 'speed_sweep_figure']
 
 
 @dataclass(frozen=True, eq=False)
-class SpeedSweepResult:
+class SpeedSweepResult(Result):
     """Seat ``a_w`` against taxi speed for several ISO 8608 classes.
 
     Attributes
@@ -77,7 +78,13 @@ class SpeedSweepResult:
         """
         return comfort.comfort_label(self.a_w[self.classes.index(roughness_class), speed_index])
 
-    def __str__(self) -> str:
+    def text(self) -> str:
+        """The result as text (also ``str()``).
+
+        Returns
+        -------
+        str
+        """
         head = f"{'V (m/s)':>8}" + "".join(f"{'class ' + c:>10}" for c in self.classes)
         lines = [f"Seat a_w ({self.weighting}, m/s^2) on ISO 8608 runways, one track, "
                  f"{self.band[0]:g}-{self.band[1]:g} Hz", head]
@@ -85,49 +92,71 @@ class SpeedSweepResult:
             lines.append(f"{v:>8.3g}" + "".join(f"{a:>10.3g}" for a in self.a_w[:, j]))
         return "\n".join(lines)
 
-    def plot(self, ax=None):
-        """Draw ``a_w`` against speed, one curve per class, over the comfort bands.
+    _units = {"speed": "m/s", "a_w": "m/s^2", "head_rms": "m/s^2"}
 
-        Parameters
-        ----------
-        ax : matplotlib.axes.Axes, optional
-            Axes to draw in (default: a new figure).
+    def table(self) -> list[dict]:
+        """One row per class and speed: seat a_w and head r.m.s. (m/s^2), the Annex C label.
 
         Returns
         -------
-        control.ControlPlot
-            One axes: ``a_w`` (m/s^2, log scale) against speed (m/s); the ISO 2631-1
-            Annex C ranges (:data:`aircraft_ss.comfort.COMFORT_SCALE`) as
-            shaded, labelled horizontal bands (they overlap as in the
-            standard).
+        list of dict
         """
-        import matplotlib.pyplot as plt
+        return [{"roughness_class": c, "speed": float(v), "a_w": float(self.a_w[i, j]),
+                 "head_rms": float(self.head_rms[i, j]), "comfort": self.comfort(c, j)}
+                for i, c in enumerate(self.classes) for j, v in enumerate(self.speeds)]
 
-        if ax is None:
-            _, ax = plt.subplots(figsize=(7, 4.5))
-        for c, a in zip(self.classes, self.a_w):
-            ax.semilogy(self.speeds, a, "o-", ms=3, label=f"class {c}")
-        data = self.a_w[self.a_w > 0]
-        ylo = min(0.1, float(data.min()) / 1.5) if data.size else 0.1
-        yhi = max(4.0, float(data.max()) * 1.5) if data.size else 4.0
-        colors = plt.get_cmap("RdYlGn_r")(np.linspace(0.05, 0.95, len(comfort.COMFORT_SCALE)))
-        for (lo, hi, label), color in zip(comfort.COMFORT_SCALE, colors):
-            lo_, hi_ = max(lo, ylo), min(hi, yhi)
-            ax.axhspan(lo_, hi_, color=color, alpha=0.15, lw=0)
-            ax.text(1.01, math.sqrt(lo_ * hi_), label, color="0.25",
-                    transform=ax.get_yaxis_transform(), va="center", fontsize=8)
-        ax.set_ylim(ylo, yhi)
-        ax.set_xlim(float(self.speeds.min()), float(self.speeds.max()))
-        ax.set_xlabel("taxi speed (m/s)")
-        ax.set_ylabel(f"seat a_w ({self.weighting}, m/s²)")
-        ax.set_title("Ride comfort on ISO 8608 runways (ISO 2631-1 Annex C bands)")
-        ax.grid(True, which="both", alpha=0.3)
-        legend = ax.legend(loc="lower right", fontsize=8)
-        if ax.figure.get_layout_engine() is None:
-            ax.figure.subplots_adjust(right=0.75)
-        from ..plotting import control_plot
 
-        return control_plot([list(ax.lines)], [[ax]], ax.figure, legend)
+def speed_sweep_result_plot(result, *, ax=None, fig=None):
+    """Draw ``a_w`` against speed, one curve per class, over the comfort bands.
+
+    Parameters
+    ----------
+    result : SpeedSweepResult
+        The result to draw.
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw in (default: a new figure).
+    fig : matplotlib.figure.Figure, optional
+        Figure to draw in when ``ax`` is not given (its first axes, or a new one).
+
+    Returns
+    -------
+    control.ControlPlot
+        One axes: ``a_w`` (m/s^2, log scale) against speed (m/s); the ISO 2631-1
+        Annex C ranges (:data:`aircraft_ss.comfort.COMFORT_SCALE`) as
+        shaded, labelled horizontal bands (they overlap as in the
+        standard).
+    """
+    if ax is None and fig is not None:        # a given figure: its first axes, or a new one
+        from ..results import plot_axes
+
+        ax = plot_axes(None, fig)
+    import matplotlib.pyplot as plt
+
+    if ax is None:
+        _, ax = plt.subplots(figsize=(7, 4.5))
+    for c, a in zip(result.classes, result.a_w):
+        ax.semilogy(result.speeds, a, "o-", ms=3, label=f"class {c}")
+    data = result.a_w[result.a_w > 0]
+    ylo = min(0.1, float(data.min()) / 1.5) if data.size else 0.1
+    yhi = max(4.0, float(data.max()) * 1.5) if data.size else 4.0
+    colors = plt.get_cmap("RdYlGn_r")(np.linspace(0.05, 0.95, len(comfort.COMFORT_SCALE)))
+    for (lo, hi, label), color in zip(comfort.COMFORT_SCALE, colors):
+        lo_, hi_ = max(lo, ylo), min(hi, yhi)
+        ax.axhspan(lo_, hi_, color=color, alpha=0.15, lw=0)
+        ax.text(1.01, math.sqrt(lo_ * hi_), label, color="0.25",
+                transform=ax.get_yaxis_transform(), va="center", fontsize=8)
+    ax.set_ylim(ylo, yhi)
+    ax.set_xlim(float(result.speeds.min()), float(result.speeds.max()))
+    ax.set_xlabel("taxi speed (m/s)")
+    ax.set_ylabel(f"seat a_w ({result.weighting}, m/s²)")
+    ax.set_title("Ride comfort on ISO 8608 runways (ISO 2631-1 Annex C bands)")
+    ax.grid(True, which="both", alpha=0.3)
+    legend = ax.legend(loc="lower right", fontsize=8)
+    if ax.figure.get_layout_engine() is None:
+        ax.figure.subplots_adjust(right=0.75)
+    from ..plotting import control_plot
+
+    return control_plot([list(ax.lines)], [[ax]], ax.figure, legend)
 
 
 #: Default taxi speeds of the speed sweep (m/s), read-only: 20 from 2 to 40.

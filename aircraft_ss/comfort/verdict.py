@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
+from ..results import Result
 from . import weightings
 from .randomrunway import _weighting, random_runway_rms
 
@@ -19,7 +20,7 @@ __all__ = ['BandCheck', 'band_check', 'comfort_verdict']
 
 
 @dataclass(frozen=True, eq=False)
-class BandCheck:
+class BandCheck(Result):
     """Natural frequencies against the band of maximum sensitivity of a weighting.
 
     Attributes
@@ -60,7 +61,13 @@ class BandCheck:
         """The mode with the largest share in the seat's weighted mean square."""
         return self.runway.dominant_mode
 
-    def __str__(self) -> str:
+    def text(self) -> str:
+        """The result as text (also ``str()``).
+
+        Returns
+        -------
+        str
+        """
         lo, hi = self.band
         lines = [f"ISO 2631-1 band check: |{self.weighting}| >= {self.level:g} "
                  f"from {lo:.2f} to {hi:.2f} Hz",
@@ -83,6 +90,15 @@ class BandCheck:
                      f"{r.a_w:.3g} m/s^2 ({r.comfort}); dominant mode {self.dominant} "
                      f"({r.attribution} attribution)")
         return "\n".join(lines)
+
+    def table(self) -> list[dict]:
+        """One row per undamped mode: number, frequency (Hz), dominant DOF, inside the band.
+
+        Returns
+        -------
+        list of dict
+        """
+        return [dict(m) for m in self.modes]
 
 
 def band_check(model, weighting="Wk", level=1.0, roughness_class="C", speed=10.0,

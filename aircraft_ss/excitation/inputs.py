@@ -35,6 +35,7 @@ from .._limits import check_samples, check_step, fastest_mode
 from ..algorithms.fastresponse import modal_forced_response, modal_frequency_response
 from ..algorithms.signals import subsystem
 from ..exceptions import ModelError
+from ..results import Result
 from .profiles import Profile
 
 if TYPE_CHECKING:
@@ -60,7 +61,7 @@ _STEPS_PER_PERIOD = 20
 
 
 @dataclass(frozen=True, eq=False)
-class RunwayGeometry:
+class RunwayGeometry(Result):
     """Where the tyres of a model touch the runway.
 
     Attributes
@@ -148,12 +149,30 @@ class RunwayGeometry:
         return np.column_stack([np.where(side > 0, 1.0, np.where(side < 0, 0.0, 0.5)),
                                 np.where(side < 0, 1.0, np.where(side > 0, 0.0, 0.5))])
 
-    def __str__(self) -> str:
+    def text(self) -> str:
+        """The result as text (also ``str()``).
+
+        Returns
+        -------
+        str
+        """
         rows = [f"{'input':<8}{'point':<20}{'x aft (m)':>10}{'z left (m)':>12}{'offset (m)':>12}"]
         for name, p, x, z, d in zip(self.inputs, self.points, self.x, self.z, self.offsets):
             rows.append(f"{name:<8}{p:<20}{x:>10.3f}{z:>12.3f}{d:>12.3f}")
         rows.append(f"wheelbase {self.wheelbase:.3f} m")
         return "\n".join(rows)
+
+    _units = {"x": "m", "z": "m", "offset": "m"}
+
+    def table(self) -> list[dict]:
+        """One row per runway input: the tyre's point, its position and offset from the first tyre (m).
+
+        Returns
+        -------
+        list of dict
+        """
+        return [{"input": i, "point": p, "x": float(x), "z": float(z), "offset": float(o)}
+                for i, p, x, z, o in zip(self.inputs, self.points, self.x, self.z, self.offsets)]
 
 
 def _runway_inputs(model: Model) -> list[str]:

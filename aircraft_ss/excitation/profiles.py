@@ -23,6 +23,7 @@ import numpy as np
 
 from .._checks import UNIFORM_RTOL, number, positive, uniform_grid
 from .._limits import check_samples
+from ..results import Result
 
 __all__ = [
     "DEFAULT_SPACING",
@@ -56,7 +57,7 @@ ISO8608_BAND = (0.011, 2.83)
 
 
 @dataclass(frozen=True, eq=False)
-class Profile:
+class Profile(Result):
     """A runway height profile along one track, uniformly sampled.
 
     Parameters
@@ -165,35 +166,47 @@ class Profile:
         """
         return float(np.std(self.height))
 
-    def __str__(self) -> str:
+    def text(self) -> str:
+        """The result as text (also ``str()``).
+
+        Returns
+        -------
+        str
+        """
         return (f"Profile {self.name!r}: {self.distance.size} points, "
                 f"{self.distance[0]:g} to {self.distance[-1]:g} m every {self.spacing:g} m, "
                 f"height {self.height.min():.4g} to {self.height.max():.4g} m (rms {self.rms():.3g} m)")
 
-    def plot(self, ax=None, **kwargs):
-        """Plot height (mm) against distance (m).
 
-        Parameters
-        ----------
-        ax : matplotlib.axes.Axes, optional
-            Axes to draw in (default: a new figure).
-        **kwargs
-            Passed to ``ax.plot``.
+def profile_plot(result, *, ax=None, fig=None, **kwargs):
+    """Plot height (mm) against distance (m).
 
-        Returns
-        -------
-        control.ControlPlot
-            One axes: height (mm) against distance (m).
-        """
-        from ..plotting import control_plot, new_axes
+    Parameters
+    ----------
+    result : Profile
+        The result to draw.
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw in (default: a new figure).
+    fig : matplotlib.figure.Figure, optional
+        Figure to draw in when ``ax`` is not given (its first axes, or a new one).
+    **kwargs
+        Passed to ``ax.plot``.
 
-        ax = new_axes(ax)
-        kwargs.setdefault("label", self.name)
-        lines = ax.plot(self.distance, 1e3 * self.height, **kwargs)
-        ax.set_xlabel("distance (m)")
-        ax.set_ylabel("runway height (mm)")
-        ax.grid(True)
-        return control_plot([lines], [[ax]], ax.figure)
+    Returns
+    -------
+    control.ControlPlot
+        One axes: height (mm) against distance (m).
+    """
+    from ..plotting import control_plot
+    from ..results import plot_axes
+
+    ax = plot_axes(ax, fig)
+    kwargs.setdefault("label", result.name)
+    lines = ax.plot(result.distance, 1e3 * result.height, **kwargs)
+    ax.set_xlabel("distance (m)")
+    ax.set_ylabel("runway height (mm)")
+    ax.grid(True)
+    return control_plot([lines], [[ax]], ax.figure)
 
 
 # ---------------------------------------------------------------------------

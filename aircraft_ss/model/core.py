@@ -8,6 +8,7 @@ import numpy as np
 
 from .._checks import flag
 from ..exceptions import ModelError
+from ..results import Result
 from .assembly import Assembly, assemble
 from .conditioning import _check_not_free
 from .description import Description
@@ -18,7 +19,7 @@ from .statespace import _check_signal_names
 __all__ = ['Model']
 
 
-class Model:
+class Model(Result):
     """Second-order model ``M x'' + C x' + K x = K_r r + C_r r' + B_u u``.
 
     Built from a :class:`~aircraft_ss.model.description.Description` by the one
@@ -324,6 +325,75 @@ class Model:
         from .statespace import to_statespace
 
         return to_statespace(self, damping=damping, name=name, realization=realization)
+
+    # -- display: the result base's table, text and rich display ----------
+    _units = {"mass": "kg", "inertia": "kg*m^2"}
+
+    def table(self) -> list[dict]:
+        """One row per DOF: its name, label, role and mass or inertia.
+
+        Returns
+        -------
+        list of dict
+            ``dof``, ``label``, ``role`` (from :attr:`topology`: occupant
+            body, gear tyre, fuselage motion; ``""`` for others), ``mass``
+            (kg, translations) or ``inertia`` (kg*m^2, rotations), the body's
+            value where it has one, else the diagonal of ``M``.
+        """
+        roles = {}
+        for occ in self.topology.occupants:
+            for k, b in enumerate(occ.bodies):
+                where = "seat" if k == 0 else "head" if k == len(occ.bodies) - 1 else "body"
+                roles[b] = f"{occ.title} {where}"
+        for g in self.topology.gears:
+            roles[g.tyre] = f"{g.title} tyre"
+        for motion, dof in self.topology.fuselage.items():
+            if dof:
+                roles[dof] = f"fuselage {motion}"
+        bodies = {b.name: b for b in self.description.bodies}
+        rows = []
+        for i, dof in enumerate(self.dofs):
+            body = bodies.get(dof)
+            value = (float(self.description.value(body.parameter))
+                     if body is not None and body.parameter in self.description.parameters else float(self.M[i, i]))
+            rotational = body.rotational if body is not None else False
+            rows.append({"dof": dof, "label": self.labels[i], "role": roles.get(dof, ""),
+                         "mass": None if rotational else value, "inertia": value if rotational else None})
+        return rows
+
+    def summary(self) -> str:
+        """One line: the model's title, variant and size.
+
+        Returns
+        -------
+        str
+        """
+        d = self.description
+        return (f"{d.title or d.name} ({self.variant!r} variant): {self.n} DOFs, "
+                f"{len(self.ground_inputs)} ground inputs, {len(self.actuators)} actuators")
+
+    def verdicts(self) -> list[str]:
+        """The roles in words: occupants with their bodies, gears with their links.
+
+        Returns
+        -------
+        list of str
+        """
+        topo = self.topology
+        out = [f"occupant {o.title}: {', '.join(o.bodies)} (seat on {o.point or o.floor_input})"
+               for o in topo.occupants]
+        out += [f"gear {g.title}: tyre {g.tyre}, strut {g.strut}"
+                + (f", actuator {g.actuator}" if g.actuator else "") for g in topo.gears]
+        if topo.fuselage_dofs:
+            out.append(f"fuselage: {', '.join(f'{r} {d}' for r, d in topo.fuselage.items() if d)}")
+        return out
+
+    def _repr_html_(self) -> str:
+        modes = self.modes()
+        return (super()._repr_html_() + f"<p><b>undamped modes</b></p>{modes._repr_html_()}")
+
+    def _repr_markdown_(self) -> str:
+        return super()._repr_markdown_() + "\n\n**undamped modes**\n\n" + self.modes().markdown()
 
     def __repr__(self) -> str:
         return (f"Model({self.description.name!r}, variant={self.variant!r}, "

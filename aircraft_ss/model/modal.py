@@ -7,11 +7,13 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg
 
+from ..results import Result
+
 __all__ = ["ModalResult", "modal_analysis"]
 
 
 @dataclass(frozen=True, eq=False)
-class ModalResult:
+class ModalResult(Result):
     """Natural frequencies and mode shapes of ``(K - omega^2 M) X = 0``.
 
     Attributes
@@ -137,7 +139,13 @@ class ModalResult:
             rows.append(row)
         return rows
 
-    def __str__(self) -> str:
+    def text(self) -> str:
+        """The result as text (also ``str()``).
+
+        Returns
+        -------
+        str
+        """
         lines = [f"{'mode':>4} {'f (Hz)':>9} {'omega (rad/s)':>14}  dominant DOF (energy share)"]
         for r in self.table():
             lines.append(
@@ -147,72 +155,90 @@ class ModalResult:
             )
         return "\n".join(lines)
 
-    def plot(self, modes=None, dofs=None, ax=None, *, lever_arms=None):
-        """Bar chart of the relative mode shapes, rotations as motions at a lever arm.
+    _units = {"omega_rad_s": "rad/s", "energy_share": "-"}
 
-        Parameters
-        ----------
-        modes : list of int, optional
-            1-based mode numbers to draw (default: the first three).
-        dofs : list of str, optional
-            DOFs to draw (default: all).
-        ax : matplotlib.axes.Axes, optional
-            Axes to draw on; a new figure is made if omitted.
-        lever_arms : dict of str to (float, str), optional
-            For a rotational DOF, a lever arm (m) and where it is
-            (``{"theta": (7.76, "nose gear mount")}``, see
-            :func:`aircraft_ss.plotting.lever_arms`): the rotation is drawn
-            as the vertical motion ``angle x arm`` (m) there, on the same
-            footing as the translations, and labelled so. Without it the
-            rotations are drawn in rad beside metres.
+    def summary(self) -> str:
+        """One line: how many modes over which band.
 
         Returns
         -------
-        control.ControlPlot
-            One axes: bars per mode (legend: mode, frequency and dominant
-            DOF), amplitudes relative to each mode's largest drawn entry.
+        str
         """
-        from ..plotting import control_plot, new_axes
+        f = self.frequencies_hz
+        return f"{f.size} undamped modes, {f[0]:.4g} to {f[-1]:.4g} Hz"
 
-        modes = [1, 2, 3] if modes is None else list(modes)
-        for m in modes:
-            if not 1 <= m <= len(self.omega):
-                raise ValueError(f"mode {m} out of range 1..{len(self.omega)}")
-        names = list(self.dofs) if dofs is None else list(dofs)
-        rows = self._rows(names)
-        arms = dict(lever_arms or {})
-        unknown = [d for d in arms if d not in self.dofs]
-        if unknown:
-            raise ValueError(f"lever_arms: unknown DOF {unknown[0]!r}; the model has {', '.join(self.dofs)}")
-        factor = np.array([float(arms[d][0]) if d in arms else 1.0 for d in names])
-        s = self.shapes[rows] * factor[:, None]
-        scale = np.max(np.abs(s), axis=0)
-        scale[scale == 0] = 1.0
-        rel = s / scale
-        ax = new_axes(ax, figsize=(9, 3.8))
-        width = 0.8 / len(modes)
-        x = np.arange(len(names))
-        bars = []
-        dominant = self.dominant
-        for i, m in enumerate(modes):
-            bars.extend(ax.bar(x + (i - (len(modes) - 1) / 2) * width, rel[:, m - 1], width,
-                               label=f"mode {m}: {self.frequencies_hz[m - 1]:.2f} Hz "
-                                     f"({dominant[m - 1]})", color=f"C{i}",
-                               hatch=("", "//", "..", "xx")[i % 4], edgecolor="white", lw=0.3))
-        ax.axhline(0, color="k", lw=0.8)
-        ticks = [f"{d}\n× {arms[d][0]:.3g} m" if d in arms else d for d in names]
-        ax.set_xticks(x, ticks, fontsize="small")
-        drawn = [d for d in names if d in arms]
-        if drawn:
-            ax.set_xlabel("DOF; rotations as vertical motion (m) at a lever arm: " + ", ".join(
-                f"{d} at the {arms[d][1]} ({arms[d][0]:.3g} m)" for d in drawn), fontsize="small")
-        else:
-            ax.set_xlabel("DOF")
-        ax.set_ylabel("relative amplitude (-)")
-        ax.set_ylim(-1.1, 1.1)
-        legend = ax.legend(fontsize="small")
-        ax.grid(axis="y", alpha=0.3)
-        return control_plot([bars], [[ax]], ax.figure, legend)
+
+def modal_result_plot(result, modes=None, dofs=None, *, ax=None, fig=None, lever_arms=None):
+    """Bar chart of the relative mode shapes, rotations as motions at a lever arm.
+
+    Parameters
+    ----------
+    result : ModalResult
+        The result to draw.
+    modes : list of int, optional
+        1-based mode numbers to draw (default: the first three).
+    dofs : list of str, optional
+        DOFs to draw (default: all).
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw on; a new figure is made if omitted.
+    fig : matplotlib.figure.Figure, optional
+        Figure to draw in when ``ax`` is not given (its first axes, or a new one).
+    lever_arms : dict of str to (float, str), optional
+        For a rotational DOF, a lever arm (m) and where it is
+        (``{"theta": (7.76, "nose gear mount")}``, see
+        :func:`aircraft_ss.plotting.lever_arms`): the rotation is drawn
+        as the vertical motion ``angle x arm`` (m) there, on the same
+        footing as the translations, and labelled so. Without it the
+        rotations are drawn in rad beside metres.
+
+    Returns
+    -------
+    control.ControlPlot
+        One axes: bars per mode (legend: mode, frequency and dominant
+        DOF), amplitudes relative to each mode's largest drawn entry.
+    """
+    from ..plotting import control_plot
+    from ..results import plot_axes
+
+    modes = [1, 2, 3] if modes is None else list(modes)
+    for m in modes:
+        if not 1 <= m <= len(result.omega):
+            raise ValueError(f"mode {m} out of range 1..{len(result.omega)}")
+    names = list(result.dofs) if dofs is None else list(dofs)
+    rows = result._rows(names)
+    arms = dict(lever_arms or {})
+    unknown = [d for d in arms if d not in result.dofs]
+    if unknown:
+        raise ValueError(f"lever_arms: unknown DOF {unknown[0]!r}; the model has {', '.join(result.dofs)}")
+    factor = np.array([float(arms[d][0]) if d in arms else 1.0 for d in names])
+    s = result.shapes[rows] * factor[:, None]
+    scale = np.max(np.abs(s), axis=0)
+    scale[scale == 0] = 1.0
+    rel = s / scale
+    ax = plot_axes(ax, fig, figsize=(9, 3.8))
+    width = 0.8 / len(modes)
+    x = np.arange(len(names))
+    bars = []
+    dominant = result.dominant
+    for i, m in enumerate(modes):
+        bars.extend(ax.bar(x + (i - (len(modes) - 1) / 2) * width, rel[:, m - 1], width,
+                           label=f"mode {m}: {result.frequencies_hz[m - 1]:.2f} Hz "
+                                 f"({dominant[m - 1]})", color=f"C{i}",
+                           hatch=("", "//", "..", "xx")[i % 4], edgecolor="white", lw=0.3))
+    ax.axhline(0, color="k", lw=0.8)
+    ticks = [f"{d}\n× {arms[d][0]:.3g} m" if d in arms else d for d in names]
+    ax.set_xticks(x, ticks, fontsize="small")
+    drawn = [d for d in names if d in arms]
+    if drawn:
+        ax.set_xlabel("DOF; rotations as vertical motion (m) at a lever arm: " + ", ".join(
+            f"{d} at the {arms[d][1]} ({arms[d][0]:.3g} m)" for d in drawn), fontsize="small")
+    else:
+        ax.set_xlabel("DOF")
+    ax.set_ylabel("relative amplitude (-)")
+    ax.set_ylim(-1.1, 1.1)
+    legend = ax.legend(fontsize="small")
+    ax.grid(axis="y", alpha=0.3)
+    return control_plot([bars], [[ax]], ax.figure, legend)
 
 
 def modal_analysis(M, K, dofs, labels=None) -> ModalResult:

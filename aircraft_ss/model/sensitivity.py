@@ -29,6 +29,7 @@ import numpy as np
 
 from .._checks import flag
 from ..exceptions import ModelError
+from ..results import Result
 
 if TYPE_CHECKING:
     from .description import Description
@@ -40,7 +41,7 @@ REPEATED = 1e-9
 
 
 @dataclass(frozen=True, eq=False)
-class SensitivityResult:
+class SensitivityResult(Result):
     """Derivatives of every natural frequency with respect to every parameter.
 
     Attributes
@@ -211,7 +212,13 @@ class SensitivityResult:
         order = np.argsort(-np.abs(row), kind="stable")[:count]
         return [(self.labels[j], float(row[j])) for j in order]
 
-    def __str__(self) -> str:
+    def text(self) -> str:
+        """The result as text (also ``str()``).
+
+        Returns
+        -------
+        str
+        """
         lines = ["Normalised frequency sensitivities (p/f df/dp), largest three per mode",
                  f"{'mode':>4} {'f (Hz)':>8}  {'dominant':<8}  largest"]
         for i, f in enumerate(self.frequencies_hz):
@@ -222,56 +229,91 @@ class SensitivityResult:
                          + " have repeated frequencies: right derivatives (parameter increasing)")
         return "\n".join(lines)
 
-    def plot(self, ax=None, normalised: bool = True, skip_zero: bool = True):
-        """Heat map of the sensitivities, modes against parameters.
+    _units = {"frequency_hz": "Hz"}
 
-        Parameters
-        ----------
-        ax : matplotlib.axes.Axes, optional
-            Axes to draw on; a new figure is made if omitted.
-        normalised : bool, optional
-            Draw ``p/f df/dp`` (-, default) rather than ``df/dp`` (Hz per SI
-            unit, whose columns have different units).
-        skip_zero : bool, optional
-            Leave out parameters with no effect on any frequency (dampings);
-            default True.
+    def table(self) -> list[dict]:
+        """One row per mode: frequency (Hz), dominant DOF, normalised sensitivity p/f df/dp (-) to each value.
+
+        The columns are by symbol, the values sharing a symbol summed (:meth:`by_symbol`).
 
         Returns
         -------
-        control.ControlPlot
-            One axes holding the heat map (``lines[0, 0][0]``, an
-            ``AxesImage``): modes as rows, labelled with their frequency in
-            Hz and dominant DOF; parameters as columns, one per distinct
-            label (columns sharing a symbol, such as both main-gear
-            positions of ``l_t``, merged by :meth:`by_symbol`), on a
-            symmetric diverging colour scale with a colour bar.
+        list of dict
         """
-        normalised = flag("normalised", normalised)
-        skip_zero = flag("skip_zero", skip_zero)
-        import matplotlib.pyplot as plt
+        merged = self.by_symbol()
+        return [{"mode": i + 1, "frequency_hz": float(f), "dominant": self.dominant[i],
+                 **{lab: float(merged.normalised[i, j]) for j, lab in enumerate(merged.labels)}}
+                for i, f in enumerate(self.frequencies_hz)]
 
-        from ..plotting import control_plot
+    def summary(self) -> str:
+        """One line: how many modes and values.
 
-        if len(set(self.labels)) < len(self.labels):
-            return self.by_symbol().plot(ax=ax, normalised=normalised, skip_zero=skip_zero)
-        data = self.normalised if normalised else self.absolute
-        keep = np.flatnonzero(np.abs(data).max(axis=0) > 0) if skip_zero else np.arange(data.shape[1])
-        data = data[:, keep]
-        if ax is None:
-            _, ax = plt.subplots(figsize=(max(6, 0.32 * len(keep) + 2), 0.35 * data.shape[0] + 2),
-                                 layout="constrained")
-        vmax = float(np.abs(data).max()) or 1.0
-        image = ax.imshow(data, cmap="RdBu_r", vmin=-vmax, vmax=vmax, aspect="auto")
-        ax.set_xticks(np.arange(len(keep)), [self.labels[j] for j in keep], rotation=90,
-                      fontsize="small")
-        ax.set_yticks(np.arange(data.shape[0]),
-                      [f"{i + 1}: {f:.2f} Hz ({d})" for i, (f, d) in
-                       enumerate(zip(self.frequencies_hz, self.dominant))], fontsize="small")
-        ax.figure.colorbar(image, ax=ax, label="p/f df/dp (-)" if normalised else "df/dp (Hz per SI unit)")
-        ax.set_xlabel("parameter (symbol or path)")
-        ax.set_ylabel("mode: natural frequency (Hz) and dominant DOF")
-        ax.set_title("natural-frequency sensitivities")
-        return control_plot([[image]], [[ax]], ax.figure)
+        Returns
+        -------
+        str
+        """
+        return (f"normalised frequency sensitivities p/f df/dp (-) of {self.frequencies_hz.size} modes "
+                f"to {len(self.names)} values")
+
+
+def sensitivity_result_plot(result, normalised=True, skip_zero=True, *, ax=None, fig=None):
+    """Heat map of the sensitivities, modes against parameters.
+
+    Parameters
+    ----------
+    result : SensitivityResult
+        The result to draw.
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw on; a new figure is made if omitted.
+    fig : matplotlib.figure.Figure, optional
+        Figure to draw in when ``ax`` is not given (its first axes, or a new one).
+    normalised : bool, optional
+        Draw ``p/f df/dp`` (-, default) rather than ``df/dp`` (Hz per SI
+        unit, whose columns have different units).
+    skip_zero : bool, optional
+        Leave out parameters with no effect on any frequency (dampings);
+        default True.
+
+    Returns
+    -------
+    control.ControlPlot
+        One axes holding the heat map (``lines[0, 0][0]``, an
+        ``AxesImage``): modes as rows, labelled with their frequency in
+        Hz and dominant DOF; parameters as columns, one per distinct
+        label (columns sharing a symbol, such as both main-gear
+        positions of ``l_t``, merged by :meth:`by_symbol`), on a
+        symmetric diverging colour scale with a colour bar.
+    """
+    normalised = flag("normalised", normalised)
+    skip_zero = flag("skip_zero", skip_zero)
+    if ax is None and fig is not None:        # a given figure: its first axes, or a new one
+        from ..results import plot_axes
+
+        ax = plot_axes(None, fig)
+    import matplotlib.pyplot as plt
+
+    from ..plotting import control_plot
+
+    if len(set(result.labels)) < len(result.labels):
+        return result.by_symbol().plot(ax=ax, fig=fig, normalised=normalised, skip_zero=skip_zero)
+    data = result.normalised if normalised else result.absolute
+    keep = np.flatnonzero(np.abs(data).max(axis=0) > 0) if skip_zero else np.arange(data.shape[1])
+    data = data[:, keep]
+    if ax is None:
+        _, ax = plt.subplots(figsize=(max(6, 0.32 * len(keep) + 2), 0.35 * data.shape[0] + 2),
+                             layout="constrained")
+    vmax = float(np.abs(data).max()) or 1.0
+    image = ax.imshow(data, cmap="RdBu_r", vmin=-vmax, vmax=vmax, aspect="auto")
+    ax.set_xticks(np.arange(len(keep)), [result.labels[j] for j in keep], rotation=90,
+                  fontsize="small")
+    ax.set_yticks(np.arange(data.shape[0]),
+                  [f"{i + 1}: {f:.2f} Hz ({d})" for i, (f, d) in
+                   enumerate(zip(result.frequencies_hz, result.dominant))], fontsize="small")
+    ax.figure.colorbar(image, ax=ax, label="p/f df/dp (-)" if normalised else "df/dp (Hz per SI unit)")
+    ax.set_xlabel("parameter (symbol or path)")
+    ax.set_ylabel("mode: natural frequency (Hz) and dominant DOF")
+    ax.set_title("natural-frequency sensitivities")
+    return control_plot([[image]], [[ax]], ax.figure)
 
 
 def parameter_derivatives(desc: Description, names=None):

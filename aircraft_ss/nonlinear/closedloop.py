@@ -23,6 +23,7 @@ import numpy as np
 from .._checks import positive
 from ..comfort.iso2631 import evaluate
 from ..exceptions import ModelError
+from ..results import Result
 from .groundrun import GroundRun, ground_runs
 from .integrators import METHODS
 from .plant import RK4_LIMIT, GroundPlant
@@ -81,7 +82,7 @@ def _sensor_maps(design, plant: GroundPlant):
 
 
 @dataclass(frozen=True, eq=False)
-class ClosedLoopRun:
+class ClosedLoopRun(Result):
     """A nonlinear run with an active-gear design.
 
     Attributes
@@ -109,42 +110,54 @@ class ClosedLoopRun:
         """Share of the time any actuator command exceeds the force limit (-)."""
         return float((np.abs(self.command) > self.limits.force).any(axis=0).mean())
 
-    def __str__(self) -> str:
+    def text(self) -> str:
+        """The result as text (also ``str()``).
+
+        Returns
+        -------
+        str
+        """
         return (f"design {self.design!r}: peak actuator force {np.abs(self.force).max() / 1e3:.3g} kN"
                 + (f", SATURATES {100 * self.saturated:.1f} % of the time" if self.saturated else "")
                 + "\n" + self.run.text())
 
-    def plot(self, ax=None):
-        """Plot the commanded (dotted) and delivered actuator forces in kN against time in s.
 
-        Parameters
-        ----------
-        ax : matplotlib.axes.Axes, optional
-            Axes to draw in; default a new figure.
+def closed_loop_run_plot(result, *, ax=None, fig=None):
+    """Plot the commanded (dotted) and delivered actuator forces in kN against time in s.
 
-        Returns
-        -------
-        control.ControlPlot
-            Per actuator, the delivered (solid) and commanded (dotted) force
-            in one colour, and the force limits (kN) as black lines, with a legend.
-        """
-        from ..plotting import STYLES, control_plot, new_axes
+    Parameters
+    ----------
+    result : ClosedLoopRun
+        The result to draw.
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw in; default a new figure.
+    fig : matplotlib.figure.Figure, optional
+        Figure to draw in when ``ax`` is not given (its first axes, or a new one).
 
-        ax = new_axes(ax)
-        lines = []
-        for i in range(self.force.shape[0]):
-            color = STYLES[i % len(STYLES)][0]
-            lines.extend(ax.plot(self.run.time, self.force[i] / 1e3, color=color, ls="-", lw=1.0,
-                                 label=f"actuator {i}"))
-            lines.extend(ax.plot(self.run.time, self.command[i] / 1e3, color=color, ls=":", lw=1.0))
-        lines.append(ax.axhline(self.limits.force / 1e3, color="k", lw=0.8))
-        lines.append(ax.axhline(-self.limits.force / 1e3, color="k", lw=0.8))
-        ax.set_xlabel("time (s)")
-        ax.set_ylabel("actuator force (kN)")
-        ax.set_title(f"design {self.design!r}", fontsize="medium")
-        ax.grid(alpha=0.3)
-        legend = ax.legend(loc="best", fontsize="small")
-        return control_plot([lines], [[ax]], ax.figure, legend)
+    Returns
+    -------
+    control.ControlPlot
+        Per actuator, the delivered (solid) and commanded (dotted) force
+        in one colour, and the force limits (kN) as black lines, with a legend.
+    """
+    from ..plotting import STYLES, control_plot
+    from ..results import plot_axes
+
+    ax = plot_axes(ax, fig)
+    lines = []
+    for i in range(result.force.shape[0]):
+        color = STYLES[i % len(STYLES)][0]
+        lines.extend(ax.plot(result.run.time, result.force[i] / 1e3, color=color, ls="-", lw=1.0,
+                             label=f"actuator {i}"))
+        lines.extend(ax.plot(result.run.time, result.command[i] / 1e3, color=color, ls=":", lw=1.0))
+    lines.append(ax.axhline(result.limits.force / 1e3, color="k", lw=0.8))
+    lines.append(ax.axhline(-result.limits.force / 1e3, color="k", lw=0.8))
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("actuator force (kN)")
+    ax.set_title(f"design {result.design!r}", fontsize="medium")
+    ax.grid(alpha=0.3)
+    legend = ax.legend(loc="best", fontsize="small")
+    return control_plot([lines], [[ax]], ax.figure, legend)
 
 
 def closed_loop_run(plant: GroundPlant, design, profile, speed, duration, dt=1e-3,
@@ -316,7 +329,7 @@ def _closed_loop_etd(plant: GroundPlant, design, profile, V, T, dt, limits, meth
 
 
 @dataclass(frozen=True, eq=False)
-class NonlinearComparison:
+class NonlinearComparison(Result):
     """Seat ``a_w`` of active-gear designs on the nonlinear plant against the linear prediction.
 
     Attributes
@@ -377,37 +390,40 @@ class NonlinearComparison:
                         + ("  SATURATES" if self.saturated[i] > 0 else ""))
         return "\n".join(rows)
 
-    def __str__(self):
-        return self.text()
 
-    def plot(self, ax=None):
-        """Bar chart of the seat a_w (m/s^2), nonlinear and linear, per design.
+def nonlinear_comparison_plot(result, *, ax=None, fig=None):
+    """Bar chart of the seat a_w (m/s^2), nonlinear and linear, per design.
 
-        Parameters
-        ----------
-        ax : matplotlib.axes.Axes, optional
-            Axes to draw in; default a new figure.
+    Parameters
+    ----------
+    result : NonlinearComparison
+        The result to draw.
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw in; default a new figure.
+    fig : matplotlib.figure.Figure, optional
+        Figure to draw in when ``ax`` is not given (its first axes, or a new one).
 
-        Returns
-        -------
-        control.ControlPlot
-            Two bars per design (passive first): the nonlinear plant with
-            actuator limits and the linear prediction, with a legend.
-        """
-        from ..plotting import STYLES, control_plot, new_axes
+    Returns
+    -------
+    control.ControlPlot
+        Two bars per design (passive first): the nonlinear plant with
+        actuator limits and the linear prediction, with a legend.
+    """
+    from ..plotting import STYLES, control_plot
+    from ..results import plot_axes
 
-        ax = new_axes(ax)
-        names = ["passive", *self.designs]
-        x = np.arange(len(names))
-        nl = ax.bar(x - 0.2, [self.passive_nonlinear, *self.nonlinear], 0.4, color=STYLES[0][0],
-                    label="nonlinear, limited")
-        li = ax.bar(x + 0.2, [self.passive_linear, *self.linear], 0.4, color=STYLES[1][0],
-                    label="linear prediction")
-        ax.set_xticks(x, names)
-        ax.set_ylabel("seat a_w (m/s²)")
-        ax.grid(alpha=0.3, axis="y")
-        legend = ax.legend(loc="best", fontsize="small")
-        return control_plot([list(nl) + list(li)], [[ax]], ax.figure, legend)
+    ax = plot_axes(ax, fig)
+    names = ["passive", *result.designs]
+    x = np.arange(len(names))
+    nl = ax.bar(x - 0.2, [result.passive_nonlinear, *result.nonlinear], 0.4, color=STYLES[0][0],
+                label="nonlinear, limited")
+    li = ax.bar(x + 0.2, [result.passive_linear, *result.linear], 0.4, color=STYLES[1][0],
+                label="linear prediction")
+    ax.set_xticks(x, names)
+    ax.set_ylabel("seat a_w (m/s²)")
+    ax.grid(alpha=0.3, axis="y")
+    legend = ax.legend(loc="best", fontsize="small")
+    return control_plot([list(nl) + list(li)], [[ax]], ax.figure, legend)
 
 
 def compare_nonlinear(plant: GroundPlant, designs, profile, speed, duration, dt=1e-3,

@@ -10,6 +10,7 @@ import numpy as np
 
 from .._checks import number, positive
 from ..model.gearlaws import G
+from ..results import Result
 
 if TYPE_CHECKING:
     from ..model.gearlaws import OleoStrut, Tyre
@@ -18,7 +19,7 @@ __all__ = ['DropTest', 'drop_test']
 
 
 @dataclass(frozen=True, eq=False)
-class DropTest:
+class DropTest(Result):
     """A single-gear drop test and its energy balance.
 
     Attributes
@@ -56,34 +57,46 @@ class DropTest:
         """``|absorbed - energy_lost| / energy_lost`` (-)."""
         return abs(self.absorbed - self.energy_lost) / self.energy_lost
 
-    def __str__(self) -> str:
+    def text(self) -> str:
+        """The result as text (also ``str()``).
+
+        Returns
+        -------
+        str
+        """
         return (f"drop test: peak strut load {self.strut_force.max() / 1e3:.4g} kN, stroke "
                 f"{self.stroke.max():.4g} m, energy absorbed {self.absorbed / 1e3:.4g} kJ "
                 f"(energy lost {self.energy_lost / 1e3:.4g} kJ, error {self.energy_error:.2e}), "
                 f"strut efficiency {self.efficiency:.3f}")
 
-    def plot(self, ax=None):
-        """Plot the strut load (kN) against its stroke (m): the load-stroke curve.
 
-        Parameters
-        ----------
-        ax : matplotlib.axes.Axes, optional
-            Axes to draw in; default a new figure.
+def drop_test_plot(result, *, ax=None, fig=None):
+    """Plot the strut load (kN) against its stroke (m): the load-stroke curve.
 
-        Returns
-        -------
-        control.ControlPlot
-            One line, the load-stroke curve.
-        """
-        from ..plotting import STYLES, control_plot, new_axes
+    Parameters
+    ----------
+    result : DropTest
+        The result to draw.
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw in; default a new figure.
+    fig : matplotlib.figure.Figure, optional
+        Figure to draw in when ``ax`` is not given (its first axes, or a new one).
 
-        ax = new_axes(ax)
-        color, ls, _ = STYLES[0]
-        lines = ax.plot(self.stroke, self.strut_force / 1e3, color=color, ls=ls, lw=1.0)
-        ax.set_xlabel("stroke (m)")
-        ax.set_ylabel("strut load (kN)")
-        ax.grid(alpha=0.3)
-        return control_plot([lines], [[ax]], ax.figure)
+    Returns
+    -------
+    control.ControlPlot
+        One line, the load-stroke curve.
+    """
+    from ..plotting import STYLES, control_plot
+    from ..results import plot_axes
+
+    ax = plot_axes(ax, fig)
+    color, ls, _ = STYLES[0]
+    lines = ax.plot(result.stroke, result.strut_force / 1e3, color=color, ls=ls, lw=1.0)
+    ax.set_xlabel("stroke (m)")
+    ax.set_ylabel("strut load (kN)")
+    ax.grid(alpha=0.3)
+    return control_plot([lines], [[ax]], ax.figure)
 
 
 def drop_test(strut: OleoStrut, tyre: Tyre, mass, tyre_mass, sink_rate, lift=None,

@@ -8,6 +8,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from ..model.gearlaws import G
+from ..results import Result
 
 if TYPE_CHECKING:
     from .plant import GroundPlant
@@ -27,7 +28,7 @@ PILOT_LIMIT = 0.4 * G
 
 
 @dataclass(frozen=True, eq=False)
-class GroundRun:
+class GroundRun(Result):
     """One nonlinear ground run and its figures.
 
     Attributes
@@ -162,39 +163,42 @@ class GroundRun:
                         f"VDV {c.vdv:.3g} m/s^1.75")
         return "\n".join(rows)
 
-    def __str__(self) -> str:
-        return self.text()
 
-    def plot(self, ax=None):
-        """Plot the strut (solid) and tyre (dashed) loads in kN against time in s.
+def ground_run_plot(result, *, ax=None, fig=None):
+    """Plot the strut (solid) and tyre (dashed) loads in kN against time in s.
 
-        Parameters
-        ----------
-        ax : matplotlib.axes.Axes, optional
-            Axes to draw in; a new figure is made if omitted.
+    Parameters
+    ----------
+    result : GroundRun
+        The result to draw.
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw in; a new figure is made if omitted.
+    fig : matplotlib.figure.Figure, optional
+        Figure to draw in when ``ax`` is not given (its first axes, or a new one).
 
-        Returns
-        -------
-        control.ControlPlot
-            Two lines per gear (strut and tyre, one colour per gear) against
-            time (s), with a legend.
-        """
-        from ..plotting import STYLES, control_plot, new_axes
+    Returns
+    -------
+    control.ControlPlot
+        Two lines per gear (strut and tyre, one colour per gear) against
+        time (s), with a legend.
+    """
+    from ..plotting import STYLES, control_plot
+    from ..results import plot_axes
 
-        ax = new_axes(ax)
-        lines = []
-        for i, g in enumerate(self.gears):
-            color = STYLES[i % len(STYLES)][0]
-            lines.extend(ax.plot(self.time, self.strut_force[i] / 1e3, color=color, ls="-", lw=1.0,
-                                 label=f"{g} strut"))
-            lines.extend(ax.plot(self.time, self.tyre_force[i] / 1e3, color=color, ls="--", lw=1.0,
-                                 label=f"{g} tyre"))
-        ax.set_xlabel("time (s)")
-        ax.set_ylabel("load (kN)")
-        ax.set_title(self.kind, fontsize="medium")
-        ax.grid(alpha=0.3)
-        legend = ax.legend(loc="best", fontsize="small")
-        return control_plot([lines], [[ax]], ax.figure, legend)
+    ax = plot_axes(ax, fig)
+    lines = []
+    for i, g in enumerate(result.gears):
+        color = STYLES[i % len(STYLES)][0]
+        lines.extend(ax.plot(result.time, result.strut_force[i] / 1e3, color=color, ls="-", lw=1.0,
+                             label=f"{g} strut"))
+        lines.extend(ax.plot(result.time, result.tyre_force[i] / 1e3, color=color, ls="--", lw=1.0,
+                             label=f"{g} tyre"))
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("load (kN)")
+    ax.set_title(result.kind, fontsize="medium")
+    ax.grid(alpha=0.3)
+    legend = ax.legend(loc="best", fontsize="small")
+    return control_plot([lines], [[ax]], ax.figure, legend)
 
 
 def check_gear_limits(plant: GroundPlant, t, s, stroke) -> None:

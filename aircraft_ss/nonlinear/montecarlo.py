@@ -9,6 +9,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from .._checks import positive
+from ..results import Result
 from .groundrun import PILOT_LIMIT
 from .scenarios import taxi_runs
 
@@ -19,7 +20,7 @@ __all__ = ['monte_carlo', 'MonteCarloResult']
 
 
 @dataclass(frozen=True, eq=False)
-class MonteCarloResult:
+class MonteCarloResult(Result):
     """Figures of a set of nonlinear taxi runs.
 
     Attributes
@@ -79,30 +80,33 @@ class MonteCarloResult:
                         f"airborne max {self.airborne_time[:, i].max():.3f} s")
         return "\n".join(rows)
 
-    def __str__(self):
-        return self.text()
 
-    def plot(self, ax=None):
-        """Histogram of the load factor (-) over the runs.
+def monte_carlo_result_plot(result, *, ax=None, fig=None):
+    """Histogram of the load factor (-) over the runs.
 
-        Parameters
-        ----------
-        ax : matplotlib.axes.Axes, optional
-            Axes to draw in; default a new figure.
+    Parameters
+    ----------
+    result : MonteCarloResult
+        The result to draw.
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw in; default a new figure.
+    fig : matplotlib.figure.Figure, optional
+        Figure to draw in when ``ax`` is not given (its first axes, or a new one).
 
-        Returns
-        -------
-        control.ControlPlot
-            The histogram's bars (number of runs per load-factor bin).
-        """
-        from ..plotting import STYLES, control_plot, new_axes
+    Returns
+    -------
+    control.ControlPlot
+        The histogram's bars (number of runs per load-factor bin).
+    """
+    from ..plotting import STYLES, control_plot
+    from ..results import plot_axes
 
-        ax = new_axes(ax)
-        _, _, bars = ax.hist(self.load_factor, bins="auto", color=STYLES[0][0])
-        ax.set_xlabel("load factor (-)")
-        ax.set_ylabel("runs (-)")
-        ax.grid(alpha=0.3)
-        return control_plot([list(bars)], [[ax]], ax.figure)
+    ax = plot_axes(ax, fig)
+    _, _, bars = ax.hist(result.load_factor, bins="auto", color=STYLES[0][0])
+    ax.set_xlabel("load factor (-)")
+    ax.set_ylabel("runs (-)")
+    ax.grid(alpha=0.3)
+    return control_plot([list(bars)], [[ax]], ax.figure)
 
 
 def _summaries(plant, profiles, speed, duration, dt, tracks, engine="auto", method="etdrk4"):

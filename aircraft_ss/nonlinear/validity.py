@@ -9,6 +9,7 @@ import numpy as np
 
 from .._checks import positive
 from ..exceptions import ModelError
+from ..results import Result
 from .scenarios import landing_run, taxi_runs
 
 if TYPE_CHECKING:
@@ -22,7 +23,7 @@ __all__ = ['LinearComparison', 'compare_bumps', 'compare_landings']
 
 
 @dataclass(frozen=True, eq=False)
-class LinearComparison:
+class LinearComparison(Result):
     """Peaks of nonlinear runs beside the linear plant's, over an amplitude.
 
     Attributes
@@ -89,39 +90,42 @@ class LinearComparison:
             "except at " + ", ".join(f"{a:g}" for a in bad) if bad.size else "over the whole range"))
         return "\n".join(rows)
 
-    def __str__(self):
-        return self.text()
 
-    def plot(self, ax=None):
-        """Relative difference (%) of both figures against the amplitude.
+def linear_comparison_plot(result, *, ax=None, fig=None):
+    """Relative difference (%) of both figures against the amplitude.
 
-        Parameters
-        ----------
-        ax : matplotlib.axes.Axes, optional
-            Axes to draw in; default a new figure.
+    Parameters
+    ----------
+    result : LinearComparison
+        The result to draw.
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw in; default a new figure.
+    fig : matplotlib.figure.Figure, optional
+        Figure to draw in when ``ax`` is not given (its first axes, or a new one).
 
-        Returns
-        -------
-        control.ControlPlot
-            The two differences (%) against the amplitude (m or m/s), and
-            the tolerance as a black dashed line, with a legend.
-        """
-        from ..plotting import STYLES, control_plot, new_axes
+    Returns
+    -------
+    control.ControlPlot
+        The two differences (%) against the amplitude (m or m/s), and
+        the tolerance as a black dashed line, with a legend.
+    """
+    from ..plotting import STYLES, control_plot
+    from ..results import plot_axes
 
-        ax = new_axes(ax)
-        lines = []
-        for k, (marker, label) in enumerate((("o", "peak dynamic strut load"),
-                                             ("s", "peak pilot-station acceleration"))):
-            color, ls, _ = STYLES[k % len(STYLES)]
-            lines.extend(ax.plot(self.amplitude, 100 * self.difference[:, k], color=color, ls=ls,
-                                 marker=marker, lw=1.0, label=label))
-        lines.append(ax.axhline(100 * self.tolerance, color="k", ls="--", lw=0.8,
-                                label=f"tolerance {100 * self.tolerance:g} %"))
-        ax.set_xlabel(self.kind)
-        ax.set_ylabel("nonlinear vs linear (%)")
-        ax.grid(alpha=0.3)
-        legend = ax.legend(loc="best", fontsize="small")
-        return control_plot([lines], [[ax]], ax.figure, legend)
+    ax = plot_axes(ax, fig)
+    lines = []
+    for k, (marker, label) in enumerate((("o", "peak dynamic strut load"),
+                                         ("s", "peak pilot-station acceleration"))):
+        color, ls, _ = STYLES[k % len(STYLES)]
+        lines.extend(ax.plot(result.amplitude, 100 * result.difference[:, k], color=color, ls=ls,
+                             marker=marker, lw=1.0, label=label))
+    lines.append(ax.axhline(100 * result.tolerance, color="k", ls="--", lw=0.8,
+                            label=f"tolerance {100 * result.tolerance:g} %"))
+    ax.set_xlabel(result.kind)
+    ax.set_ylabel("nonlinear vs linear (%)")
+    ax.grid(alpha=0.3)
+    legend = ax.legend(loc="best", fontsize="small")
+    return control_plot([lines], [[ax]], ax.figure, legend)
 
 
 def compare_bumps(plant: GroundPlant, heights, speed=20.0, length=5.0, dt=5e-4,
