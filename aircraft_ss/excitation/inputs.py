@@ -174,6 +174,15 @@ class RunwayGeometry(Result):
         return [{"input": i, "point": p, "x": float(x), "z": float(z), "offset": float(o)}
                 for i, p, x, z, o in zip(self.inputs, self.points, self.x, self.z, self.offsets)]
 
+    def summary(self) -> str:
+        """One line: the tyres and the wheelbase (m).
+
+        Returns
+        -------
+        str
+        """
+        return f"runway geometry: {len(self.inputs)} tyres, wheelbase {self.wheelbase:.4g} m"
+
 
 def _runway_inputs(model: Model) -> list[str]:
     """The ground inputs under the gears' tyres, in the order of the model's inputs."""

@@ -140,8 +140,8 @@ def closed_loop_run_plot(result, *, ax=None, fig=None):
         Per actuator, the delivered (solid) and commanded (dotted) force
         in one colour, and the force limits (kN) as black lines, with a legend.
     """
-    from ..plotting import STYLES, control_plot
-    from ..results import plot_axes
+    from ..plotting import STYLES
+    from ..results import finish_plot, plot_axes
 
     ax = plot_axes(ax, fig)
     lines = []
@@ -152,12 +152,7 @@ def closed_loop_run_plot(result, *, ax=None, fig=None):
         lines.extend(ax.plot(result.run.time, result.command[i] / 1e3, color=color, ls=":", lw=1.0))
     lines.append(ax.axhline(result.limits.force / 1e3, color="k", lw=0.8))
     lines.append(ax.axhline(-result.limits.force / 1e3, color="k", lw=0.8))
-    ax.set_xlabel("time (s)")
-    ax.set_ylabel("actuator force (kN)")
-    ax.set_title(f"design {result.design!r}", fontsize="medium")
-    ax.grid(alpha=0.3)
-    legend = ax.legend(loc="best", fontsize="small")
-    return control_plot([lines], [[ax]], ax.figure, legend)
+    return finish_plot(ax, lines, xlabel="time (s)", ylabel="actuator force (kN)", title=f"design {result.design!r}")
 
 
 def closed_loop_run(plant: GroundPlant, design, profile, speed, duration, dt=1e-3,
@@ -389,6 +384,16 @@ class NonlinearComparison(Result):
                         f"{self.peak_force[i] / 1e3:>9.2f}{100 * self.saturated[i]:>13.1f}"
                         + ("  SATURATES" if self.saturated[i] > 0 else ""))
         return "\n".join(rows)
+
+    def summary(self) -> str:
+        """One line: the passive seat ``a_w`` (m/s^2), nonlinear and linear, and the designs compared.
+
+        Returns
+        -------
+        str
+        """
+        return (f"seat a_w of {', '.join(self.designs)} on the nonlinear plant against the linear prediction "
+                f"(passive {self.passive_nonlinear:.3g} m/s^2 nonlinear, {self.passive_linear:.3g} linear)")
 
 
 def nonlinear_comparison_plot(result, *, ax=None, fig=None):

@@ -87,16 +87,13 @@ def drop_test_plot(result, *, ax=None, fig=None):
     control.ControlPlot
         One line, the load-stroke curve.
     """
-    from ..plotting import STYLES, control_plot
-    from ..results import plot_axes
+    from ..plotting import STYLES
+    from ..results import finish_plot, plot_axes
 
     ax = plot_axes(ax, fig)
     color, ls, _ = STYLES[0]
     lines = ax.plot(result.stroke, result.strut_force / 1e3, color=color, ls=ls, lw=1.0)
-    ax.set_xlabel("stroke (m)")
-    ax.set_ylabel("strut load (kN)")
-    ax.grid(alpha=0.3)
-    return control_plot([lines], [[ax]], ax.figure)
+    return finish_plot(ax, lines, xlabel="stroke (m)", ylabel="strut load (kN)", legend=False)
 
 
 def drop_test(strut: OleoStrut, tyre: Tyre, mass, tyre_mass, sink_rate, lift=None,

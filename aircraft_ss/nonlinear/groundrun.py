@@ -182,8 +182,8 @@ def ground_run_plot(result, *, ax=None, fig=None):
         Two lines per gear (strut and tyre, one colour per gear) against
         time (s), with a legend.
     """
-    from ..plotting import STYLES, control_plot
-    from ..results import plot_axes
+    from ..plotting import STYLES
+    from ..results import finish_plot, plot_axes
 
     ax = plot_axes(ax, fig)
     lines = []
@@ -193,12 +193,7 @@ def ground_run_plot(result, *, ax=None, fig=None):
                              label=f"{g} strut"))
         lines.extend(ax.plot(result.time, result.tyre_force[i] / 1e3, color=color, ls="--", lw=1.0,
                              label=f"{g} tyre"))
-    ax.set_xlabel("time (s)")
-    ax.set_ylabel("load (kN)")
-    ax.set_title(result.kind, fontsize="medium")
-    ax.grid(alpha=0.3)
-    legend = ax.legend(loc="best", fontsize="small")
-    return control_plot([lines], [[ax]], ax.figure, legend)
+    return finish_plot(ax, lines, xlabel="time (s)", ylabel="load (kN)", title=result.kind)
 
 
 def check_gear_limits(plant: GroundPlant, t, s, stroke) -> None:

@@ -98,15 +98,12 @@ def monte_carlo_result_plot(result, *, ax=None, fig=None):
     control.ControlPlot
         The histogram's bars (number of runs per load-factor bin).
     """
-    from ..plotting import STYLES, control_plot
-    from ..results import plot_axes
+    from ..plotting import STYLES
+    from ..results import finish_plot, plot_axes
 
     ax = plot_axes(ax, fig)
     _, _, bars = ax.hist(result.load_factor, bins="auto", color=STYLES[0][0])
-    ax.set_xlabel("load factor (-)")
-    ax.set_ylabel("runs (-)")
-    ax.grid(alpha=0.3)
-    return control_plot([list(bars)], [[ax]], ax.figure)
+    return finish_plot(ax, list(bars), xlabel="load factor (-)", ylabel="runs (-)", legend=False)
 
 
 def _summaries(plant, profiles, speed, duration, dt, tracks, engine="auto", method="etdrk4"):

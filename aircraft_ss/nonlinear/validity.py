@@ -90,6 +90,16 @@ class LinearComparison(Result):
             "except at " + ", ".join(f"{a:g}" for a in bad) if bad.size else "over the whole range"))
         return "\n".join(rows)
 
+    def summary(self) -> str:
+        """One line: the amplitudes compared.
+
+        Returns
+        -------
+        str
+        """
+        return (f"nonlinear against linear peaks over {len(self.amplitude)} values of the {self.kind}, "
+                f"tolerance {self.tolerance:.0%}")
+
 
 def linear_comparison_plot(result, *, ax=None, fig=None):
     """Relative difference (%) of both figures against the amplitude.
@@ -109,8 +119,8 @@ def linear_comparison_plot(result, *, ax=None, fig=None):
         The two differences (%) against the amplitude (m or m/s), and
         the tolerance as a black dashed line, with a legend.
     """
-    from ..plotting import STYLES, control_plot
-    from ..results import plot_axes
+    from ..plotting import STYLES
+    from ..results import finish_plot, plot_axes
 
     ax = plot_axes(ax, fig)
     lines = []
@@ -121,11 +131,7 @@ def linear_comparison_plot(result, *, ax=None, fig=None):
                              marker=marker, lw=1.0, label=label))
     lines.append(ax.axhline(100 * result.tolerance, color="k", ls="--", lw=0.8,
                             label=f"tolerance {100 * result.tolerance:g} %"))
-    ax.set_xlabel(result.kind)
-    ax.set_ylabel("nonlinear vs linear (%)")
-    ax.grid(alpha=0.3)
-    legend = ax.legend(loc="best", fontsize="small")
-    return control_plot([lines], [[ax]], ax.figure, legend)
+    return finish_plot(ax, lines, xlabel=result.kind, ylabel="nonlinear vs linear (%)")
 
 
 def compare_bumps(plant: GroundPlant, heights, speed=20.0, length=5.0, dt=5e-4,
