@@ -4,7 +4,7 @@ Every result class of the package derives from :class:`Result`. A result
 gives its rows with :meth:`~Result.table` (a list of dicts, one per row, SI
 values, keys in ``snake_case``), the unit of each column in
 ``_units`` (``{"frequency_hz": "Hz"}``; a key ending ``_hz`` is in Hz
-without saying), a one-line :meth:`~Result.summary` and, where it judges
+without saying), a one-line :meth:`~Result.headline` and, where it judges
 something, :meth:`~Result.verdicts`. From those the base makes
 
 - :meth:`~Result.text` and ``str()``, :meth:`~Result.markdown`;
@@ -33,7 +33,7 @@ Examples
 ...     _units = {"mass": "kg"}
 ...     def table(self):
 ...         return [{"name": self.name, "mass": self.mass}]
-...     def summary(self):
+...     def headline(self):
 ...         return f"one body of {self.mass:g} kg"
 >>> print(Mass("seat", 15.0))
 one body of 15 kg
@@ -381,7 +381,7 @@ class Result:
 
     Subclasses (usually frozen dataclasses) define :meth:`table`, and may set
     ``_units`` (column key -> unit), ``_plot`` (the plot function's name in the
-    class's module, or ``"module:function"``) and override :meth:`summary`
+    class's module, or ``"module:function"``) and override :meth:`headline`
     and :meth:`verdicts`; a class with a hand-made report keeps its own
     :meth:`text`.
     """
@@ -426,7 +426,7 @@ class Result:
         """
         return {k: column_unit(k, self._units) for k in _columns(self.display_rows())}
 
-    def summary(self) -> str:
+    def headline(self) -> str:
         """One line saying what the result is.
 
         Returns
@@ -457,7 +457,7 @@ class Result:
         str
         """
         rows = self.display_rows()
-        out = [self.summary()]
+        out = [self.headline()]
         if rows:
             keys = _columns(rows)
             out.append(text_table([_header(k, self._units) for k in keys],
@@ -475,7 +475,7 @@ class Result:
         -------
         str
         """
-        out = [f"**{self.summary()}**"]
+        out = [f"**{self.headline()}**"]
         table = markdown_table(self.display_rows(), self._units)
         if table:
             out += ["", table]
@@ -489,7 +489,7 @@ class Result:
 
     def _repr_html_(self) -> str:
         verdicts = "".join(f"<li>{html.escape(v)}</li>" for v in self.verdicts())
-        return (f'<div class="aircraft-ss-result"><p><b>{html.escape(self.summary())}</b> '
+        return (f'<div class="aircraft-ss-result"><p><b>{html.escape(self.headline())}</b> '
                 f"<small>({html.escape(type(self).__name__)})</small></p>"
                 f"{html_table(self.display_rows(), self._units)}"
                 + (f"<ul>{verdicts}</ul>" if verdicts else "") + "</div>")
@@ -503,7 +503,7 @@ class Result:
         pandas.DataFrame
             One row per :meth:`display_rows` row, columns by key in SI;
             ``df.attrs["units"]`` maps each column to its unit,
-            ``df.attrs["summary"]`` is :meth:`summary`.
+            ``df.attrs["summary"]`` is :meth:`headline`.
 
         Raises
         ------
@@ -517,7 +517,7 @@ class Result:
         rows = self.display_rows()
         df = pd.DataFrame(rows, columns=_columns(rows))
         df.attrs["units"] = self.column_units()
-        df.attrs["summary"] = self.summary()
+        df.attrs["summary"] = self.headline()
         return df
 
     def to_dict(self) -> dict:
@@ -529,7 +529,7 @@ class Result:
             ``{"type", "summary", "verdicts", "units", "table"}``; complex
             values as ``{"re", "im"}``, non-finite numbers as None.
         """
-        return {"type": type(self).__name__, "summary": self.summary(), "verdicts": self.verdicts(),
+        return {"type": type(self).__name__, "summary": self.headline(), "verdicts": self.verdicts(),
                 "units": self.column_units(), "table": to_jsonable(self.display_rows())}
 
     def to_json(self, **kwargs) -> str:

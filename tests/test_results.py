@@ -31,7 +31,7 @@ class Oscillator(Result):
         return [{"mass": self.mass, "stiffness": self.stiffness, "frequency_hz": self.frequency_hz,
                  "pole": complex(0.0, w), "note": "<undamped>"}]
 
-    def summary(self):
+    def headline(self):
         return f"oscillator at {self.frequency_hz:.4g} Hz"
 
     def verdicts(self):
@@ -57,7 +57,7 @@ def test_text_table_units_and_verdicts():
     text = str(osc)
     assert text == osc.text()
     lines = text.splitlines()
-    assert lines[0] == osc.summary()
+    assert lines[0] == osc.headline()
     assert "mass (kg)" in lines[1] and "stiffness (N/m)" in lines[1] and "frequency_hz (Hz)" in lines[1]
     # the frequency cell is the computed one, to four digits
     assert f"{np.sqrt(31e3 / 15.0) / (2 * np.pi):.4g}" in text
@@ -68,7 +68,7 @@ def test_text_table_units_and_verdicts():
 def test_html_and_markdown_show_names_units_summary_and_verdicts():
     osc = Oscillator(15.0, 31e3)
     page = osc._repr_html_()
-    for part in ("<table", "mass (kg)", "stiffness (N/m)", "pole (1/s)", osc.summary(),
+    for part in ("<table", "mass (kg)", "stiffness (N/m)", "pole (1/s)", osc.headline(),
                  "inside the ride band", "Oscillator"):
         assert part in page
     assert "&lt;undamped&gt;" in page and "<undamped>" not in page     # escaped
@@ -101,7 +101,7 @@ def test_to_dict_and_json_round_trip_the_rows():
 def test_default_table_is_the_scalar_fields():
     s = Silent(2.5)
     assert s.table() == [{"value": 2.5, "name": "x"}]
-    assert s.summary() == "silent: 1 row"
+    assert s.headline() == "silent: 1 row"
     assert "value" in s._repr_html_()
 
 
@@ -112,7 +112,7 @@ def test_to_pandas_keeps_rows_and_units():
     assert isinstance(df, pd.DataFrame)
     assert list(df.columns) == list(osc.table()[0])
     assert df["frequency_hz"].iloc[0] == osc.frequency_hz
-    assert df.attrs["units"]["stiffness"] == "N/m" and df.attrs["summary"] == osc.summary()
+    assert df.attrs["units"]["stiffness"] == "N/m" and df.attrs["summary"] == osc.headline()
 
 
 def test_to_pandas_without_pandas_names_the_extra(monkeypatch):
@@ -237,7 +237,25 @@ def _instances(model):
         "LinearComparison": compare_landings(plant, [0.5, 1.0], duration=0.1),
         "NonlinearComparison": cmp_nl,
         "ClosedLoopRun": cmp_nl.runs[0],
+        **_roughness_instances(),
     }
+
+
+def _roughness_instances():
+    """The runway-roughness results, on a short profile with a gap."""
+    import tempfile
+    from pathlib import Path
+
+    from aircraft_ss import roughness
+    from aircraft_ss.excitation import profiles
+
+    rough = profiles.iso8608("C", 120.0, seed=2, spacing=0.05)
+    path = Path(tempfile.mkdtemp()) / "p.csv"
+    path.write_text("distance,elevation\n" + "".join(
+        f"{d:g},{'' if 1000 <= i < 1010 else h}\n" for i, (d, h) in enumerate(zip(rough.distance, rough.height))))
+    a = roughness.assess(rough, speeds=[10.0, 20.0], straightedge_length=3.0, straightedge_limit=0.005)
+    return {"MeasuredProfile": roughness.read_profile(path), "IRIResult": a.iri, "ISO8608Fit": a.fit,
+            "StraightedgeResult": a.straightedge, "RunwayResponse": a.response, "Assessment": a}
 
 
 @pytest.fixture(scope="module")
@@ -261,7 +279,7 @@ def test_every_result_class_has_a_rich_display_and_exports(instances):
         rows = obj.display_rows()
         assert rows and all(isinstance(r, dict) for r in rows), f"{name}: no table rows"
         page = obj._repr_html_()
-        assert "<table" in page and html.escape(obj.summary()) in page, name
+        assert "<table" in page and html.escape(obj.headline()) in page, name
         for key in rows[0]:
             assert key in page, f"{name}: column {key!r} not shown"
         md = obj._repr_markdown_()

@@ -331,7 +331,7 @@ class ComparisonResult(Result):
         run_obj = next(r for r in self.runs if r.name == run)
         return f"{run_obj}\n" + text_table(["metric"] + names, rows)
 
-    def summary(self) -> str:
+    def headline(self) -> str:
         """One line: the designs and runs compared.
 
         Returns

@@ -246,7 +246,7 @@ class DampedModes(Result):
 
     _units = {"pole": "1/s", "zeta": "-"}
 
-    def summary(self) -> str:
+    def headline(self) -> str:
         """One line: how many modes, pairs and real poles.
 
         Returns
@@ -421,7 +421,7 @@ class FreeVibrationStudy(Result):
         return unit, factor
 
     def table(self) -> list[dict]:
-        """One row per initial displacement and damping: the largest |output| of each output (its SI unit).
+        """One row per initial displacement and damping: the largest ``abs(output)`` of each output (its SI unit).
 
         Returns
         -------
@@ -435,7 +435,7 @@ class FreeVibrationStudy(Result):
     def _units(self):
         return {"amplitude": "m or rad", **self.units}
 
-    def summary(self) -> str:
+    def headline(self) -> str:
         """One line: which DOF was displaced.
 
         Returns

@@ -151,7 +151,7 @@ class PoleZeroMap(Result):
                              "label": labels[i] if i < len(labels) else ""})
         return rows
 
-    def summary(self) -> str:
+    def headline(self) -> str:
         """One line: the title and the counts.
 
         Returns

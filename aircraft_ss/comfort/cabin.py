@@ -82,7 +82,7 @@ class CabinMap(Result):
             rows.append(row)
         return rows
 
-    def summary(self) -> str:
+    def headline(self) -> str:
         """One line: the runway and the fuselages compared.
 
         Returns
@@ -202,7 +202,7 @@ class StiffnessSweep(Result):
                      "over_rigid": 0.0})
         return rows
 
-    def summary(self) -> str:
+    def headline(self) -> str:
         """One line: whose seat, and the stiffness it needs.
 
         Returns

@@ -174,7 +174,7 @@ class RunwayGeometry(Result):
         return [{"input": i, "point": p, "x": float(x), "z": float(z), "offset": float(o)}
                 for i, p, x, z, o in zip(self.inputs, self.points, self.x, self.z, self.offsets)]
 
-    def summary(self) -> str:
+    def headline(self) -> str:
         """One line: the tyres and the wheelbase (m).
 
         Returns

@@ -361,7 +361,7 @@ class Model(Result):
                          "mass": None if rotational else value, "inertia": value if rotational else None})
         return rows
 
-    def summary(self) -> str:
+    def headline(self) -> str:
         """One line: the model's title, variant and size.
 
         Returns

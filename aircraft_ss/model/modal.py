@@ -157,7 +157,7 @@ class ModalResult(Result):
 
     _units = {"omega_rad_s": "rad/s", "energy_share": "-"}
 
-    def summary(self) -> str:
+    def headline(self) -> str:
         """One line: how many modes over which band.
 
         Returns

@@ -245,7 +245,7 @@ class SensitivityResult(Result):
                  **{lab: float(merged.normalised[i, j]) for j, lab in enumerate(merged.labels)}}
                 for i, f in enumerate(self.frequencies_hz)]
 
-    def summary(self) -> str:
+    def headline(self) -> str:
         """One line: how many modes and values.
 
         Returns

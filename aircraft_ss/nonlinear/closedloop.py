@@ -385,7 +385,7 @@ class NonlinearComparison(Result):
                         + ("  SATURATES" if self.saturated[i] > 0 else ""))
         return "\n".join(rows)
 
-    def summary(self) -> str:
+    def headline(self) -> str:
         """One line: the passive seat ``a_w`` (m/s^2), nonlinear and linear, and the designs compared.
 
         Returns

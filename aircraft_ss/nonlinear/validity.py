@@ -90,7 +90,7 @@ class LinearComparison(Result):
             "except at " + ", ".join(f"{a:g}" for a in bad) if bad.size else "over the whole range"))
         return "\n".join(rows)
 
-    def summary(self) -> str:
+    def headline(self) -> str:
         """One line: the amplitudes compared.
 
         Returns

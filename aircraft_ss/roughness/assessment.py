@@ -11,6 +11,7 @@ import time
 from dataclasses import dataclass, field
 
 from ..excitation.profiles import Profile
+from ..results import Result
 from .goldencar import IRIResult, iri
 from .iso8608fit import ISO8608Fit, classify
 from .response import RunwayResponse, runway_response
@@ -20,7 +21,7 @@ __all__ = ["Assessment", "assess"]
 
 
 @dataclass(frozen=True, eq=False)
-class Assessment:
+class Assessment(Result):
     """A runway's roughness assessment.
 
     Attributes
@@ -135,46 +136,49 @@ class Assessment:
         parts += [f"note: {n}" for n in self.notes]
         return "\n\n".join(parts)
 
-    def __str__(self) -> str:
-        return self.text()
 
-    def plot(self, ax=None):
-        """The profile (mm) and the IRI per segment (m/km).
+def assessment_plot(result, *, ax=None, fig=None):
+    """The profile (mm) and the IRI per segment (m/km).
 
-        Parameters
-        ----------
-        ax : matplotlib.axes.Axes or sequence of two, optional
-            One axes: the profile in it and the IRI on a twin y axis. Two: the
-            IRI in the first, the profile in the second. Default: a new figure
-            with two panels, the IRI above the profile.
+    Parameters
+    ----------
+    result : Assessment
+        The result to draw.
+    ax : matplotlib.axes.Axes or sequence of two, optional
+        One axes: the profile in it and the IRI on a twin y axis. Two: the
+        IRI in the first, the profile in the second. Default: a new figure
+        with two panels, the IRI above the profile.
+    fig : matplotlib.figure.Figure, optional
+        Figure to add the two panels to when ``ax`` is not given.
 
-        Returns
-        -------
-        control.ControlPlot
-        """
-        import matplotlib.pyplot as plt
+    Returns
+    -------
+    control.ControlPlot
+    """
+    import matplotlib.pyplot as plt
 
-        from ..plotting import control_plot
+    from ..plotting import control_plot
 
-        created = ax is None
-        if created:
-            fig, ax = plt.subplots(2, 1, sharex=True, figsize=(9, 5.5),
-                                   gridspec_kw={"height_ratios": [1, 1.6]})
-        single = hasattr(ax, "plot")
-        if single:                                # one axes: the IRI on a twin y axis
-            bottom, top = ax, ax.twinx()
-        else:
-            top, bottom = ax
-        cp_p = self.profile.plot(ax=bottom, lw=0.6) if isinstance(self.profile, Profile) \
-            else self.profile.plot(ax=bottom)
-        cp_iri = self.iri.plot(ax=top, color="C3")
-        if created:
-            top.set_xlabel("")
-        bottom.set_title("")
-        (bottom if single else top).set_title(f"{self.name}: IRI {self.iri.overall:.2f} m/km",
-                                              fontsize="medium")
-        lines = [list(cp_iri.lines[0][0]), list(cp_p.lines[0][0])]
-        return control_plot([[lines[0]], [lines[1]]], [[top], [bottom]], bottom.figure)
+    created = ax is None
+    if created:
+        if fig is None:
+            fig = plt.figure(figsize=(9, 5.5))
+        ax = fig.subplots(2, 1, sharex=True, gridspec_kw={"height_ratios": [1, 1.6]})
+    single = hasattr(ax, "plot")
+    if single:                                # one axes: the IRI on a twin y axis
+        bottom, top = ax, ax.twinx()
+    else:
+        top, bottom = ax
+    cp_p = result.profile.plot(ax=bottom, lw=0.6) if isinstance(result.profile, Profile) \
+        else result.profile.plot(ax=bottom)
+    cp_iri = result.iri.plot(ax=top, color="C3")
+    if created:
+        top.set_xlabel("")
+    bottom.set_title("")
+    (bottom if single else top).set_title(f"{result.name}: IRI {result.iri.overall:.2f} m/km",
+                                          fontsize="medium")
+    lines = [list(cp_iri.lines[0][0]), list(cp_p.lines[0][0])]
+    return control_plot([[lines[0]], [lines[1]]], [[top], [bottom]], bottom.figure)
 
 
 def assess(profile, model=None, speeds=None, *, rotation_speed=None, count: int = 20,

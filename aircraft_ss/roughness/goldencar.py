@@ -38,6 +38,7 @@ import scipy.signal
 
 from .._checks import positive
 from ..excitation.profiles import Profile
+from ..results import Result
 
 __all__ = ["IRI_K1", "IRI_K2", "IRI_C", "IRI_MU", "IRI_SPEED", "IRI_BASE", "IRI_INITIAL_LENGTH",
            "M_PER_KM_TO_IN_PER_MI", "golden_car", "rectified_slope", "iri", "IRIResult"]
@@ -163,7 +164,7 @@ def rectified_slope(height, spacing: float, speed: float = IRI_SPEED) -> np.ndar
 
 
 @dataclass(frozen=True, eq=False)
-class IRIResult:
+class IRIResult(Result):
     """The IRI of a profile, overall and per segment.
 
     Attributes
@@ -225,36 +226,39 @@ class IRIResult:
                         f"{r['iri_in_per_mi']:>8.1f}")
         return "\n".join(rows)
 
-    def __str__(self) -> str:
-        return self.text()
 
-    def plot(self, ax=None, **kwargs):
-        """IRI per segment (m/km) as steps along the runway (m).
+def iri_result_plot(result, *, ax=None, fig=None, **kwargs):
+    """IRI per segment (m/km) as steps along the runway (m).
 
-        Parameters
-        ----------
-        ax : matplotlib.axes.Axes, optional
-            Axes to draw in (default: a new figure).
-        **kwargs
-            Passed to ``ax.stairs``.
+    Parameters
+    ----------
+    result : IRIResult
+        The result to draw.
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw in (default: a new figure).
+    fig : matplotlib.figure.Figure, optional
+        Figure to draw in when ``ax`` is not given (its first axes, or a new one).
+    **kwargs
+        Passed to ``ax.stairs``.
 
-        Returns
-        -------
-        control.ControlPlot
-        """
-        from ..plotting import control_plot, new_axes
+    Returns
+    -------
+    control.ControlPlot
+    """
+    from ..plotting import control_plot
+    from ..results import plot_axes
 
-        ax = new_axes(ax)
-        edges = np.r_[self.start, self.end[-1:]]
-        kwargs.setdefault("label", f"IRI per {self.segment_length:g} m")
-        kwargs.setdefault("baseline", None)
-        art = ax.stairs(self.segments, edges, **kwargs)
-        line = ax.axhline(self.overall, color="k", ls=":", lw=1.0, label=f"overall {self.overall:.2f} m/km")
-        ax.set_xlabel("distance (m)")
-        ax.set_ylabel("IRI (m/km)")
-        ax.grid(alpha=0.3)
-        legend = ax.legend(loc="best", fontsize="small")
-        return control_plot([[art, line]], [[ax]], ax.figure, legend)
+    ax = plot_axes(ax, fig)
+    edges = np.r_[result.start, result.end[-1:]]
+    kwargs.setdefault("label", f"IRI per {result.segment_length:g} m")
+    kwargs.setdefault("baseline", None)
+    art = ax.stairs(result.segments, edges, **kwargs)
+    line = ax.axhline(result.overall, color="k", ls=":", lw=1.0, label=f"overall {result.overall:.2f} m/km")
+    ax.set_xlabel("distance (m)")
+    ax.set_ylabel("IRI (m/km)")
+    ax.grid(alpha=0.3)
+    legend = ax.legend(loc="best", fontsize="small")
+    return control_plot([[art, line]], [[ax]], ax.figure, legend)
 
 
 def iri(profile, segment: float = 100.0, track=0) -> IRIResult:

@@ -27,6 +27,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..excitation.profiles import ISO8608_BAND, ISO8608_CLASSES, ISO8608_N0, Profile
+from ..results import Result
 
 __all__ = ["ISO8608Fit", "classify", "iso8608_class"]
 
@@ -58,7 +59,7 @@ def iso8608_class(level: float) -> str:
 
 
 @dataclass(frozen=True, eq=False)
-class ISO8608Fit:
+class ISO8608Fit(Result):
     """A profile's displacement PSD and its ISO 8608 fit.
 
     Attributes
@@ -122,44 +123,47 @@ class ISO8608Fit:
                 f"  w = 2:    G_d(n0) = {self.level * 1e6:.1f}e-6 m^3 -> class {self.roughness_class}\n"
                 f"  w free:   G_d(n0) = {self.level_free * 1e6:.1f}e-6 m^3, waviness w = {self.waviness:.2f}")
 
-    def __str__(self) -> str:
-        return self.text()
 
-    def plot(self, ax=None):
-        """The PSD, its band averages, both fits and the class limits, log-log.
+def iso8608_fit_plot(result, *, ax=None, fig=None):
+    """The PSD, its band averages, both fits and the class limits, log-log.
 
-        Parameters
-        ----------
-        ax : matplotlib.axes.Axes, optional
-            Axes to draw in (default: a new figure).
+    Parameters
+    ----------
+    result : ISO8608Fit
+        The result to draw.
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw in (default: a new figure).
+    fig : matplotlib.figure.Figure, optional
+        Figure to draw in when ``ax`` is not given (its first axes, or a new one).
 
-        Returns
-        -------
-        control.ControlPlot
-        """
-        from ..plotting import control_plot, new_axes
+    Returns
+    -------
+    control.ControlPlot
+    """
+    from ..plotting import control_plot
+    from ..results import plot_axes
 
-        ax = new_axes(ax)
-        keep = self.n > 0
-        lines = ax.loglog(self.n[keep], self.psd[keep], color="0.6", lw=0.6, label="Welch PSD")
-        lines += ax.loglog(self.band_n, self.band_psd, "o", color="C0", ms=4, label="third-octave means")
-        nn = np.geomspace(*self.band, 50)
-        lines += ax.loglog(nn, self.level * (nn / ISO8608_N0) ** -2, color="C3",
-                           label=f"w = 2: class {self.roughness_class}")
-        lines += ax.loglog(nn, self.level_free * (nn / ISO8608_N0) ** -self.waviness, "--", color="C2",
-                           label=f"w = {self.waviness:.2f} (free)")
-        for letter, mean in ISO8608_CLASSES.items():
-            for bound in (2.0 * mean,) if letter != "H" else ():
-                ax.loglog(nn, bound * (nn / ISO8608_N0) ** -2, color="0.8", lw=0.5, zorder=0)
-            ax.text(nn[-1], mean * (nn[-1] / ISO8608_N0) ** -2, f" {letter}", fontsize="x-small",
-                    color="0.5", va="center", ha="left", clip_on=True)
-        ax.set_xlabel("spatial frequency (cycle/m)")
-        ax.set_ylabel("displacement PSD (m³)")
-        ax.set_title(self.name, fontsize="medium")
-        ax.set_ylim(self.band_psd.min() / 30, self.band_psd.max() * 30)
-        ax.grid(alpha=0.3, which="both")
-        legend = ax.legend(loc="lower left", fontsize="small")
-        return control_plot([lines], [[ax]], ax.figure, legend)
+    ax = plot_axes(ax, fig)
+    keep = result.n > 0
+    lines = ax.loglog(result.n[keep], result.psd[keep], color="0.6", lw=0.6, label="Welch PSD")
+    lines += ax.loglog(result.band_n, result.band_psd, "o", color="C0", ms=4, label="third-octave means")
+    nn = np.geomspace(*result.band, 50)
+    lines += ax.loglog(nn, result.level * (nn / ISO8608_N0) ** -2, color="C3",
+                       label=f"w = 2: class {result.roughness_class}")
+    lines += ax.loglog(nn, result.level_free * (nn / ISO8608_N0) ** -result.waviness, "--", color="C2",
+                       label=f"w = {result.waviness:.2f} (free)")
+    for letter, mean in ISO8608_CLASSES.items():
+        for bound in (2.0 * mean,) if letter != "H" else ():
+            ax.loglog(nn, bound * (nn / ISO8608_N0) ** -2, color="0.8", lw=0.5, zorder=0)
+        ax.text(nn[-1], mean * (nn[-1] / ISO8608_N0) ** -2, f" {letter}", fontsize="x-small",
+                color="0.5", va="center", ha="left", clip_on=True)
+    ax.set_xlabel("spatial frequency (cycle/m)")
+    ax.set_ylabel("displacement PSD (m³)")
+    ax.set_title(result.name, fontsize="medium")
+    ax.set_ylim(result.band_psd.min() / 30, result.band_psd.max() * 30)
+    ax.grid(alpha=0.3, which="both")
+    legend = ax.legend(loc="lower left", fontsize="small")
+    return control_plot([lines], [[ax]], ax.figure, legend)
 
 
 def classify(profile, band=ISO8608_BAND, nperseg=None, track=0) -> ISO8608Fit:

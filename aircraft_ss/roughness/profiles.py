@@ -34,6 +34,7 @@ import numpy as np
 from .._checks import positive
 from ..excitation.profiles import Profile, iso8608, one_minus_cosine, ramp
 from ..model.units import UnitError, parse_quantity
+from ..results import Result
 
 __all__ = ["Gap", "MeasuredProfile", "ProfileError", "read_profile", "length_unit",
            "synthetic_runway", "DISTANCE_NAMES", "ELEVATION_NAMES"]
@@ -114,7 +115,7 @@ class Gap:
 
 
 @dataclass(frozen=True, eq=False)
-class MeasuredProfile:
+class MeasuredProfile(Result):
     """One or more measured tracks on a uniform distance grid, gaps left as NaN.
 
     Attributes
@@ -267,35 +268,38 @@ class MeasuredProfile:
                         f"({g.length:.3f} m), between lines {g.line_before} and {g.line_after}; not filled")
         return "\n".join(rows)
 
-    def __str__(self) -> str:
-        return self.text()
 
-    def plot(self, ax=None):
-        """Elevation (mm) of every track against distance (m); gaps show as breaks.
+def measured_profile_plot(result, *, ax=None, fig=None):
+    """Elevation (mm) of every track against distance (m); gaps show as breaks.
 
-        Parameters
-        ----------
-        ax : matplotlib.axes.Axes, optional
-            Axes to draw in (default: a new figure).
+    Parameters
+    ----------
+    result : MeasuredProfile
+        The result to draw.
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw in (default: a new figure).
+    fig : matplotlib.figure.Figure, optional
+        Figure to draw in when ``ax`` is not given (its first axes, or a new one).
 
-        Returns
-        -------
-        control.ControlPlot
-        """
-        from ..plotting import control_plot, new_axes
+    Returns
+    -------
+    control.ControlPlot
+    """
+    from ..plotting import control_plot
+    from ..results import plot_axes
 
-        ax = new_axes(ax)
-        lines = []
-        for name, h in zip(self.tracks, self.elevation):
-            lines.extend(ax.plot(self.distance, 1e3 * h, lw=0.7, label=name))
-        for g in self.gaps:
-            ax.axvspan(g.start, g.end, color="0.85", zorder=0)
-        ax.set_xlabel("distance (m)")
-        ax.set_ylabel("elevation (mm)")
-        ax.set_title(self.name, fontsize="medium")
-        ax.grid(alpha=0.3)
-        legend = ax.legend(loc="best", fontsize="small") if len(self.tracks) > 1 else None
-        return control_plot([lines], [[ax]], ax.figure, legend)
+    ax = plot_axes(ax, fig)
+    lines = []
+    for name, h in zip(result.tracks, result.elevation):
+        lines.extend(ax.plot(result.distance, 1e3 * h, lw=0.7, label=name))
+    for g in result.gaps:
+        ax.axvspan(g.start, g.end, color="0.85", zorder=0)
+    ax.set_xlabel("distance (m)")
+    ax.set_ylabel("elevation (mm)")
+    ax.set_title(result.name, fontsize="medium")
+    ax.grid(alpha=0.3)
+    legend = ax.legend(loc="best", fontsize="small") if len(result.tracks) > 1 else None
+    return control_plot([lines], [[ax]], ax.figure, legend)
 
 
 # ---------------------------------------------------------------------------

@@ -31,6 +31,7 @@ import numpy as np
 
 from .._checks import positive
 from ..excitation.profiles import Profile
+from ..results import Result
 
 __all__ = ["RunResponse", "RunwayResponse", "runway_response", "default_speeds", "response_outputs"]
 
@@ -298,7 +299,7 @@ def _merge(runs):
 
 
 @dataclass(frozen=True, eq=False)
-class RunwayResponse:
+class RunwayResponse(Result):
     """The aircraft's response along a runway, run by run.
 
     Attributes
@@ -426,50 +427,53 @@ class RunwayResponse:
         rows += [f"note: {n}" for n in self.notes]
         return "\n".join(rows)
 
-    def __str__(self) -> str:
-        return self.text()
 
-    def plot(self, ax=None):
-        """Map of the pilot-station peak (g) by distance (m) and speed (m/s), 0.4 g marked.
+def runway_response_plot(result, *, ax=None, fig=None):
+    """Map of the pilot-station peak (g) by distance (m) and speed (m/s), 0.4 g marked.
 
-        Parameters
-        ----------
-        ax : matplotlib.axes.Axes, optional
-            Axes to draw in (default: a new figure).
+    Parameters
+    ----------
+    result : RunwayResponse
+        The result to draw.
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw in (default: a new figure).
+    fig : matplotlib.figure.Figure, optional
+        Figure to draw in when ``ax`` is not given (its first axes, or a new one).
 
-        Returns
-        -------
-        control.ControlPlot
-            One axes: the constant-speed runs as rows, coloured by the
-            largest pilot-station acceleration in each distance bin: green
-            below 0.4 g, red beyond (the colour scale turns at 0.4 g, marked
-            on the colour bar).
-        """
-        from ..model.gearlaws import G
-        from ..plotting import control_plot, new_axes
+    Returns
+    -------
+    control.ControlPlot
+        One axes: the constant-speed runs as rows, coloured by the
+        largest pilot-station acceleration in each distance bin: green
+        below 0.4 g, red beyond (the colour scale turns at 0.4 g, marked
+        on the colour bar).
+    """
+    from ..model.gearlaws import G
+    from ..plotting import control_plot
+    from ..results import plot_axes
 
-        ax = new_axes(ax)
-        runs = sorted(self.taxi_runs or self.runs, key=lambda r: r.speed)
-        P = np.vstack([r.pilot_bins for r in runs]) / G
-        v = np.array([r.speed for r in runs])
-        if v.size > 1 and np.all(np.diff(v) > 0):
-            dv = np.diff(v)
-            vedges = np.r_[v[0] - dv[0] / 2, v[:-1] + dv / 2, v[-1] + dv[-1] / 2]
-        else:
-            vedges = np.array([v[0] - 1.0, v[0] + 1.0])
-        from matplotlib.colors import TwoSlopeNorm
+    ax = plot_axes(ax, fig)
+    runs = sorted(result.taxi_runs or result.runs, key=lambda r: r.speed)
+    P = np.vstack([r.pilot_bins for r in runs]) / G
+    v = np.array([r.speed for r in runs])
+    if v.size > 1 and np.all(np.diff(v) > 0):
+        dv = np.diff(v)
+        vedges = np.r_[v[0] - dv[0] / 2, v[:-1] + dv / 2, v[-1] + dv[-1] / 2]
+    else:
+        vedges = np.array([v[0] - 1.0, v[0] + 1.0])
+    from matplotlib.colors import TwoSlopeNorm
 
-        lim = self.limit / G
-        top = max(float(np.nanmax(P)) if np.isfinite(P).any() else 0.0, 1.05 * lim)
-        mesh = ax.pcolormesh(self.edges, vedges, np.ma.masked_invalid(P), cmap="RdYlGn_r",
-                             norm=TwoSlopeNorm(vmin=0.0, vcenter=lim, vmax=top), shading="flat")
-        cbar = ax.figure.colorbar(mesh, ax=ax)
-        cbar.set_label("pilot-station peak |a|, red beyond 0.4 g (g)")
-        cbar.ax.axhline(lim, color="k", lw=1.5)
-        ax.set_xlabel("leading-tyre distance (m)")
-        ax.set_ylabel("speed (m/s)")
-        ax.set_title(f"pilot station, {self.plant} plant", fontsize="medium")
-        return control_plot([[mesh]], [[ax]], ax.figure)
+    lim = result.limit / G
+    top = max(float(np.nanmax(P)) if np.isfinite(P).any() else 0.0, 1.05 * lim)
+    mesh = ax.pcolormesh(result.edges, vedges, np.ma.masked_invalid(P), cmap="RdYlGn_r",
+                         norm=TwoSlopeNorm(vmin=0.0, vcenter=lim, vmax=top), shading="flat")
+    cbar = ax.figure.colorbar(mesh, ax=ax)
+    cbar.set_label("pilot-station peak |a|, red beyond 0.4 g (g)")
+    cbar.ax.axhline(lim, color="k", lw=1.5)
+    ax.set_xlabel("leading-tyre distance (m)")
+    ax.set_ylabel("speed (m/s)")
+    ax.set_title(f"pilot station, {result.plant} plant", fontsize="medium")
+    return control_plot([[mesh]], [[ax]], ax.figure)
 
 
 def _zeroed(p):

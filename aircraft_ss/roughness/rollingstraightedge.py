@@ -31,6 +31,7 @@ import numpy as np
 
 from ..excitation.profiles import Profile
 from ..model.units import UnitError, parse_quantity
+from ..results import Result
 
 __all__ = ["StraightedgeResult", "straightedge", "length_value"]
 
@@ -81,7 +82,7 @@ def _plain_number(text: str) -> bool:
 
 
 @dataclass(frozen=True, eq=False)
-class StraightedgeResult:
+class StraightedgeResult(Result):
     """Straightedge deviations along a profile.
 
     Attributes
@@ -161,36 +162,39 @@ class StraightedgeResult:
                             f"at {e['at_m']:.2f} m")
         return "\n".join(rows)
 
-    def __str__(self) -> str:
-        return self.text()
 
-    def plot(self, ax=None):
-        """Deviation (mm) along the runway, the limit and its exceedances marked.
+def straightedge_result_plot(result, *, ax=None, fig=None):
+    """Deviation (mm) along the runway, the limit and its exceedances marked.
 
-        Parameters
-        ----------
-        ax : matplotlib.axes.Axes, optional
-            Axes to draw in (default: a new figure).
+    Parameters
+    ----------
+    result : StraightedgeResult
+        The result to draw.
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw in (default: a new figure).
+    fig : matplotlib.figure.Figure, optional
+        Figure to draw in when ``ax`` is not given (its first axes, or a new one).
 
-        Returns
-        -------
-        control.ControlPlot
-        """
-        from ..plotting import control_plot, new_axes
+    Returns
+    -------
+    control.ControlPlot
+    """
+    from ..plotting import control_plot
+    from ..results import plot_axes
 
-        ax = new_axes(ax)
-        lines = ax.plot(self.position, 1e3 * self.deviation, lw=0.6, color="C0",
-                        label=f"deviation under a {self.length:.2f} m straightedge")
-        if self.limit is not None:
-            lines.append(ax.axhline(1e3 * self.limit, color="C3", ls="--", lw=1.0,
-                                    label=f"limit {1e3 * self.limit:.2f} mm"))
-            for e in self.exceedances():
-                ax.axvspan(e["start_m"], e["end_m"] + self.length, color="C3", alpha=0.25, lw=0)
-        ax.set_xlabel("distance (m)")
-        ax.set_ylabel("deviation (mm)")
-        ax.grid(alpha=0.3)
-        legend = ax.legend(loc="upper right", fontsize="small")
-        return control_plot([lines], [[ax]], ax.figure, legend)
+    ax = plot_axes(ax, fig)
+    lines = ax.plot(result.position, 1e3 * result.deviation, lw=0.6, color="C0",
+                    label=f"deviation under a {result.length:.2f} m straightedge")
+    if result.limit is not None:
+        lines.append(ax.axhline(1e3 * result.limit, color="C3", ls="--", lw=1.0,
+                                label=f"limit {1e3 * result.limit:.2f} mm"))
+        for e in result.exceedances():
+            ax.axvspan(e["start_m"], e["end_m"] + result.length, color="C3", alpha=0.25, lw=0)
+    ax.set_xlabel("distance (m)")
+    ax.set_ylabel("deviation (mm)")
+    ax.grid(alpha=0.3)
+    legend = ax.legend(loc="upper right", fontsize="small")
+    return control_plot([lines], [[ax]], ax.figure, legend)
 
 
 def straightedge(profile, length, limit=None, track=0) -> StraightedgeResult:
