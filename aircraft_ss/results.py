@@ -57,7 +57,7 @@ from typing import ClassVar
 
 import numpy as np
 
-from ._checks import text_table
+from ._checks import flag, text_table
 
 __all__ = [
     "Result",
@@ -357,6 +357,7 @@ def finish_plot(ax, lines, *, xlabel: str, ylabel: str, title: str | None = None
     """
     import control
 
+    grid = flag("grid", grid)
     ax.set_xlabel(xlabel)
     ax.set_ylabel(ylabel)
     if title is not None:

@@ -41,6 +41,7 @@ from collections.abc import Mapping, Sequence
 
 import numpy as np
 
+from .._checks import flag
 from ..algorithms.grids import RIDE_BAND_HZ, frequency_grid
 from ..analysis.freevibration import damped_modes
 from ..analysis.transmissibility import floor_to_head
@@ -140,7 +141,7 @@ class _Axes:
 
     def __init__(self, x0, y0, w, h, xlim, ylim, xlog=False, ylog=False):
         self.x0, self.y0, self.w, self.h = x0, y0, w, h
-        self.xlog, self.ylog = xlog, ylog
+        self.xlog, self.ylog = flag("xlog", xlog), flag("ylog", ylog)
         self.xlim = tuple(math.log10(v) for v in xlim) if xlog else tuple(xlim)
         self.ylim = tuple(math.log10(v) for v in ylim) if ylog else tuple(ylim)
         self.parts: list[str] = []
