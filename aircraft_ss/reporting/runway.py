@@ -27,6 +27,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .._checks import flag
 from ._safe_io import DirectoryHandle, UnsafeWriteError, check_directory, write_file
 
 __all__ = ["RUNWAY_MANIFEST", "RunwayReportError", "write_runway_report", "runway_report_files",
@@ -214,6 +215,7 @@ def write_runway_report(assessment, out, force: bool = False) -> Path:
     >>> index.name, (index.parent / "iri_segments.csv").exists()
     ('index.md', True)
     """
+    force = flag("force", force)
     import matplotlib.pyplot as plt
 
     from ..model.gearlaws import G
@@ -331,6 +333,7 @@ def write_profile_csv(profile, path, unit: str = "m", overwrite: bool = False):
     >>> print(path.read_text().splitlines()[:3])
     ['distance (mm),elevation (mm)', '0,0', '500,0']
     """
+    overwrite = flag("overwrite", overwrite)
     from ..roughness.profiles import length_unit
 
     f = length_unit(unit)

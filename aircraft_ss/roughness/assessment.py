@@ -10,6 +10,7 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass, field
 
+from .._checks import flag
 from ..excitation.profiles import Profile
 from ..results import Result
 from .goldencar import IRIResult, iri
@@ -237,6 +238,8 @@ def assess(profile, model=None, speeds=None, *, rotation_speed=None, count: int 
     >>> print(s["iso8608_class"], f"{s['iri_m_per_km']:.1f}", s["straightedge_exceedances"] > 0)
     C 8.7 True
     """
+    nonlinear = flag("nonlinear", nonlinear)
+    response = flag("response", response)
     timings, notes = {}, []
     t0 = time.perf_counter()
     r_iri = iri(profile, segment, track)

@@ -29,7 +29,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .._checks import positive
+from .._checks import flag, positive
 from ..excitation.profiles import Profile
 from ..results import Result
 
@@ -597,6 +597,7 @@ def runway_response(profile, model=None, speeds=None, *, rotation_speed=None, co
     >>> print([f"{x['pilot_peak_g']:.2f}" for x in r.table()])
     ['0.24', '2.00']
     """
+    nonlinear = flag("nonlinear", nonlinear)
     from ..model.shipped import paper_model
     from ..nonlinear.groundrun import PILOT_LIMIT
 
