@@ -39,6 +39,56 @@ def _stacked(func, A):
     return tuple(np.concatenate(r) for r in zip(*results))
 
 
+#: Variants per block of the diagonal-mass route: a block's temporaries stay
+#: in the cache, and the blocks are shared out over threads.
+_BLOCK = 4096
+
+
+def _by_blocks(block, N: int) -> None:
+    """``block(start)`` for the blocks of ``_BLOCK`` rows of a stack of ``N``, over threads when tall."""
+    starts = range(0, N, _BLOCK)
+    workers = min(os.cpu_count() or 1, 4)
+    if workers == 1 or N < _THREADED_STACK:
+        for start in starts:
+            block(start)
+    else:
+        with ThreadPoolExecutor(workers) as pool:
+            list(pool.map(block, starts))
+
+
+def _diagonal_pairs(K: np.ndarray, l_inv: np.ndarray, vectors: bool):
+    """:func:`batched_eigh` for diagonal masses ``M = diag(1 / l_inv^2)``, block by block.
+
+    Each block of variants is scaled (``L^-1 K L^-1``), solved and (with
+    vectors) its shapes scaled and signed in place while it is in the cache;
+    tall stacks are split over threads (NumPy's kernels release the GIL).
+    """
+    N, n, _ = K.shape
+    w2 = np.empty((N, n))
+    S = np.empty((N, n, n)) if vectors else None
+
+    def block(start: int) -> None:
+        sl = slice(start, min(start + _BLOCK, N))
+        li = l_inv[sl]
+        Kt = li[:, :, None] * li[:, None, :]
+        Kt *= K[sl]
+        if not vectors:
+            w2[sl] = np.linalg.eigvalsh(Kt)
+            return
+        w2[sl], V = np.linalg.eigh(Kt)
+        # s_i^2 m_i = v_i^2: a shape's largest kinetic-energy component is its
+        # eigenvector's largest component
+        lead = np.argmax(V * V, axis=1)[:, None, :]
+        signs = np.sign(np.take_along_axis(V, lead, axis=1))
+        signs[signs == 0] = 1.0
+        V *= li[:, :, None]
+        V *= signs
+        S[sl] = V
+
+    _by_blocks(block, N)
+    return w2, S
+
+
 def batched_eigh(K, M, vectors: bool = True):
     """Solve ``(K - omega^2 M) s = 0`` for a stack of symmetric-definite pairs.
 
@@ -73,9 +123,11 @@ def batched_eigh(K, M, vectors: bool = True):
     diagonal (checked), ``L = sqrt(diag M)`` and
     ``K~ = L^-1 K L^-1``; otherwise ``M = L L^T`` by batched Cholesky
     factorisation and ``K~ = L^-1 K L^-T`` by batched triangular solves.
-    Then ``K~ V = V diag(omega^2)`` is solved by one batched call of
-    :func:`numpy.linalg.eigh` (or ``eigvalsh``) on the whole stack, and
-    ``S = L^-T V``.
+    Then ``K~ V = V diag(omega^2)`` is solved by batched calls of
+    :func:`numpy.linalg.eigh` (or ``eigvalsh``), and ``S = L^-T V``. With
+    diagonal masses the stack is taken in blocks of 4,096 (scaled, solved,
+    scaled back and signed while in the cache); tall stacks (20,000 and more)
+    are shared out over threads.
 
     Examples
     --------
@@ -104,12 +156,7 @@ def batched_eigh(K, M, vectors: bool = True):
         if not (diag > 0).all():
             bad = int(np.flatnonzero((diag <= 0).any(axis=1))[0])
             raise ValueError(f"M[{bad}] is not positive definite (a diagonal entry is not positive)")
-        l_inv = 1.0 / np.sqrt(diag)
-        Kt = K * l_inv[:, :, None] * l_inv[:, None, :]
-        if not vectors:
-            return _stacked(np.linalg.eigvalsh, Kt), None
-        w2, V = _stacked(np.linalg.eigh, Kt)
-        S = V * l_inv[:, :, None]
+        return _diagonal_pairs(K, 1.0 / np.sqrt(diag), vectors)
     else:
         try:
             L = np.linalg.cholesky(M)
@@ -128,6 +175,14 @@ def batched_eigh(K, M, vectors: bool = True):
     signs = np.sign(np.take_along_axis(S, lead, axis=1))
     signs[signs == 0] = 1.0
     return w2, S * signs
+
+
+def _diagonal_of(M: np.ndarray) -> np.ndarray | None:
+    """The diagonals (..., n) of a stack of matrices that are all diagonal, else None."""
+    if M.ndim < 2 or M.shape[-1] != M.shape[-2]:
+        return None
+    d = np.diagonal(M, axis1=-2, axis2=-1)
+    return d if np.count_nonzero(M) == np.count_nonzero(d) else None
 
 
 def mac_matrix(A, B, M=None):
@@ -165,8 +220,15 @@ def mac_matrix(A, B, M=None):
     """
     A = np.asarray(A, dtype=float)
     B = np.asarray(B, dtype=float)
-    MB = B if M is None else np.asarray(M, dtype=float) @ B
-    MA = A if M is None else np.asarray(M, dtype=float) @ A
+    if M is None:
+        MA, MB = A, B
+    else:
+        M = np.asarray(M, dtype=float)
+        m = _diagonal_of(M)
+        if m is None:
+            MA, MB = M @ A, M @ B
+        else:                           # a diagonal weight: a scaling, not a product
+            MA, MB = A * m[..., :, None], B * m[..., :, None]
     cross = np.swapaxes(A, -1, -2) @ MB
     na = np.einsum("...ki,...ki->...i", A, MA)
     nb = np.einsum("...ki,...ki->...i", B, MB)
@@ -238,13 +300,24 @@ def track_modes(shapes, M=None):
         raise ValueError("shapes is empty: nothing to track")
     Mk = None if M is None else np.broadcast_to(np.asarray(M, dtype=float),
                                                 (N, S.shape[1], S.shape[1]))[1:]
-    mac = mac_matrix(S[:-1], S[1:], Mk)  # (N-1, m, m), rows: variant k-1
-    sigma = np.argmax(mac, axis=2)
-    is_perm = (np.sort(sigma, axis=1) == np.arange(m)).all(axis=1)
-    for k in np.flatnonzero(~is_perm):
-        rows, cols = scipy.optimize.linear_sum_assignment(-mac[k])
-        sigma[k, rows] = cols
-    step_mac = np.take_along_axis(mac, sigma[:, :, None], axis=2)[:, :, 0]
+    sigma = np.empty((N - 1, m), dtype=np.intp)
+    step_mac = np.empty((N - 1, m))
+
+    def block(start: int) -> None:
+        # MAC between variants k-1 and k (rows: k-1), a block at a time while
+        # it is in the cache; the step's matching where the row maxima are a
+        # permutation (the Hungarian algorithm elsewhere)
+        sl = slice(start, min(start + _BLOCK, N - 1))
+        mac = mac_matrix(S[:-1][sl], S[1:][sl], None if Mk is None else Mk[sl])
+        sig = np.argmax(mac, axis=2)
+        is_perm = (np.sort(sig, axis=1) == np.arange(m)).all(axis=1)
+        for k in np.flatnonzero(~is_perm):
+            rows, cols = scipy.optimize.linear_sum_assignment(-mac[k])
+            sig[k, rows] = cols
+        sigma[sl] = sig
+        step_mac[sl] = np.take_along_axis(mac, sig[:, :, None], axis=2)[:, :, 0]
+
+    _by_blocks(block, N - 1)
     P = np.concatenate([np.arange(m)[None, :], sigma], axis=0)
     d = 1
     while d < N:  # prefix scan: P[k] <- P[k] o P[k-d]

@@ -454,10 +454,7 @@ def solve_variants(design: SweepDesign, a: Assembly, vectors: bool, what: str = 
         resolved in floating point (a RuntimeWarning when it is resolved
         only coarsely).
     """
-    U = a.U
-    if beams:              # beam elements stiffen motions that deflect no link
-        U = np.concatenate([U, element_rows(a.K, a.U, a.k)], axis=1)
-    free, _ = free_motions(U)
+    free = _free_variants(design, a, beams)
     if free.any():
         i = int(np.flatnonzero(free)[0])
         raise ModelError(
@@ -477,6 +474,51 @@ def solve_variants(design: SweepDesign, a: Assembly, vectors: bool, what: str = 
         warnings.warn(f"{what} {i} ({design.at(i)}): the slowest natural frequency is resolved "
                       f"only to about {error[i] / 2:.1e} (relative)", RuntimeWarning, stacklevel=3)
     return w2, S
+
+
+def _distinct_rows(X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Indices of one row of each distinct value of ``X`` (N, m) and each row's group.
+
+    Exact: rows are grouped by a random projection and every row is then
+    compared with its group's representative; on a collision the rows are
+    sorted (:func:`numpy.unique`); a value that is not finite gives one group
+    per row.
+    """
+    N = X.shape[0]
+    if N == 1 or (X == X[0]).all():
+        return np.zeros(1, dtype=int), np.zeros(N, dtype=int)
+    if not np.isfinite(X).all():
+        return np.arange(N), np.arange(N)
+    h = X @ np.random.default_rng(0).standard_normal(X.shape[1])
+    _, rep, group = np.unique(h, return_index=True, return_inverse=True)
+    group = group.reshape(N)
+    if not (X == X[rep[group]]).all():
+        _, rep, group = np.unique(X, axis=0, return_index=True, return_inverse=True)
+        group = group.reshape(N)
+    return rep, group
+
+
+def _free_variants(design: SweepDesign, a: Assembly, beams: bool) -> np.ndarray:
+    """Which variants have a free body, the geometry tested once per distinct geometry.
+
+    The test depends on the link deflection vectors ``U`` alone (and, with
+    beam elements, on the beams' values): the link stiffnesses, dampings and
+    masses a sweep changes cannot free a body, so each distinct geometry is
+    tested once (:func:`~aircraft_ss.model.free_motions`) and its verdict
+    shared by the variants that have it.
+    """
+    N = a.U.shape[0]
+    key = a.U.reshape(N, -1)
+    if beams:              # beam elements stiffen motions that deflect no link
+        swept = [design.arrays[name][:, None] for name in design.names
+                 if any(path.startswith("beams.") for path in design.paths[name])]
+        key = np.concatenate([key, *swept], axis=1)
+    rep, group = _distinct_rows(key)
+    U = a.U[rep]
+    if beams:
+        U = np.concatenate([U, element_rows(a.K[rep], U, a.k[rep])], axis=1)
+    free, _ = free_motions(U)
+    return free[group]
 
 
 def _exact_poles(omega: np.ndarray, S: np.ndarray, C: np.ndarray) -> np.ndarray:
@@ -640,7 +682,8 @@ def sweep(model, params: Mapping[str, object], modes: bool = False, damping_meth
     if track:
         order, mac = track_modes(S, a.M)
         omega = np.take_along_axis(omega, order, axis=1)
-        S = np.take_along_axis(S, order[:, None, :], axis=2)
+        if modes:                      # (order[0] is the identity: S[0] below stays)
+            S = np.take_along_axis(S, order[:, None, :], axis=2)
         if zeta is not None:
             zeta = np.take_along_axis(zeta, order, axis=1)
         if poles is not None:
