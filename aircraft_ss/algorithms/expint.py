@@ -24,6 +24,8 @@ import math
 import numpy as np
 import scipy.linalg
 
+from .blasthreads import blas_threads
+
 
 def phi_functions(L, h, kmax=3):
     """The functions ``phi_0`` to ``phi_kmax`` of ``h L`` from one exponential of an augmented matrix.
@@ -176,6 +178,10 @@ class ETDRK4:
         ndarray, shape (N + 1, B, m)
             The states at the steps.
         """
+        with blas_threads(1):   # small products: threads only wait for each other
+            return self._run(remainder, Y0, R, RD, N)
+
+    def _run(self, remainder, Y0, R, RD, N):
         mul = self.mul
         E, E2, Q, f1, f2, f3 = self.E, self.E2, self.Q, self.f1, self.f2, self.f3
         Ha, Hb, Hc = self.Ha, self.Hb, self.Hc
@@ -353,6 +359,10 @@ class Waveform:
         ndarray, shape (N + 1, B, m)
             The states at every step.
         """
+        with blas_threads(1):   # small products: threads only wait for each other
+            return self._run(remainder, Y0, R, RD, N)
+
+    def _run(self, remainder, Y0, R, RD, N):
         etd = self.etd
         gd = _mm(RD, etd.Hc)  # the runway forcing of every step and half step, exact (as in ETDRK4)
         F1 = _mm(R[:-1:2], etd.Ha) + _mm(R[1::2], etd.Hb) + gd

@@ -21,6 +21,8 @@ _EXPORTS = {
     'rate_function': '.integrators',
     'remainder_function': '.integrators',
     'etd_matrices': '.integrators',
+    'resolve_method': '.integrators',
+    'METHODS': '.integrators',
     'monte_carlo': '.montecarlo',
     'MonteCarloResult': '.montecarlo',
     'GroundPlant': '.plant',

@@ -149,7 +149,7 @@ class ClosedLoopRun:
 
 
 def closed_loop_run(plant: GroundPlant, design, profile, speed, duration, dt=1e-3,
-                    limits: ActuatorLimits = ActuatorLimits(), method="etdrk4") -> ClosedLoopRun:
+                    limits: ActuatorLimits = ActuatorLimits(), method="auto") -> ClosedLoopRun:
     """A taxi run of the nonlinear plant under an active-gear design.
 
     Parameters
@@ -168,8 +168,10 @@ def closed_loop_run(plant: GroundPlant, design, profile, speed, duration, dt=1e-
         the fastest closed-loop pole and the lag (an LQG design's Kalman
         filter, near -1.5e5 1/s, then needs about 2e-5 s).
     limits : ActuatorLimits, optional
-    method : {"etdrk4", "rk4", "waveform"}, optional
-        ``"etdrk4"`` (default): the closed loop linearised at the static
+    method : {"auto", "etdrk4", "rk4", "waveform"}, optional
+        ``"auto"`` (default): the waveform method (the fastest: the closed
+        loop has no compiled kernel); ``run.method`` says which ran.
+        ``"etdrk4"``: the closed loop linearised at the static
         equilibrium (plant, sensors, controller and actuator lag) is
         integrated exactly, and what the gear laws and the saturation add
         to it to fourth order (:func:`aircraft_ss.nonlinear.integrate`); the
@@ -196,6 +198,8 @@ def closed_loop_run(plant: GroundPlant, design, profile, speed, duration, dt=1e-
                          f"{model.actuators}")
     V = positive("speed", speed, "m/s")
     T = positive("duration", duration, "s")
+    if method == "auto":
+        method = "waveform"
     if method in ("etdrk4", "waveform"):
         return _closed_loop_etd(plant, design, profile, V, T, dt, limits, method)
     if method != "rk4":
@@ -247,7 +251,7 @@ def closed_loop_run(plant: GroundPlant, design, profile, speed, duration, dt=1e-
         Uout[k + 1] = u
     Cmd[N] = Cmd[N - 1]
     run = ground_runs(plant, f"taxi at {V:g} m/s, design {design.name}", th[::2], Y[:, None],
-                R[::2, None], RDtrue[::2, None], None, U=Uout[:, None])[0]
+                      R[::2, None], RDtrue[::2, None], None, U=Uout[:, None], method="rk4 (numpy)")[0]
     return ClosedLoopRun(design.name, run, Uout.T, Cmd.T, limits)
 
 
@@ -312,7 +316,7 @@ def _closed_loop_etd(plant: GroundPlant, design, profile, V, T, dt, limits, meth
     Y[:, n:] += Rs @ FT
     Uout = Z[:, m + nc:]
     run = ground_runs(plant, f"taxi at {V:g} m/s, design {design.name}", th[::2], Y[:, None],
-                      R[::2], RDtrue[::2, None], None, U=Uout[:, None])[0]
+                      R[::2], RDtrue[::2, None], None, U=Uout[:, None], method=f"{method} (numpy)")[0]
     return ClosedLoopRun(design.name, run, Uout.T.copy(), Cmd.T.copy(), limits)
 
 
@@ -412,7 +416,7 @@ class NonlinearComparison:
 
 
 def compare_nonlinear(plant: GroundPlant, designs, profile, speed, duration, dt=1e-3,
-                    limits: ActuatorLimits = ActuatorLimits(), method="etdrk4") -> NonlinearComparison:
+                    limits: ActuatorLimits = ActuatorLimits(), method="auto") -> NonlinearComparison:
     """Every design on the nonlinear plant with actuator limits, beside the linear prediction.
 
     Parameters
@@ -424,8 +428,9 @@ def compare_nonlinear(plant: GroundPlant, designs, profile, speed, duration, dt=
     speed, duration, dt : float
         m/s, s, s (``dt`` default 1 ms).
     limits : ActuatorLimits, optional
-    method : {"etdrk4", "rk4", "waveform"}, optional
-        Integration method of every run (:func:`closed_loop_run`).
+    method : {"auto", "etdrk4", "rk4", "waveform"}, optional
+        Integration method of every run (:func:`closed_loop_run`; the
+        passive run's ``"auto"`` as :func:`~aircraft_ss.nonlinear.scenarios.taxi_run`).
 
     Returns
     -------

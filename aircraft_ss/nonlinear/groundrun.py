@@ -53,6 +53,9 @@ class GroundRun:
         Aircraft weight (N).
     states : ndarray, shape (N, 2n)
         Displacements and true rates (not shown).
+    method : str
+        How the run was integrated, ``"<method> (<engine>)"`` (e.g.
+        ``"waveform (numpy)"``; empty if not recorded).
     """
 
     kind: str
@@ -66,6 +69,7 @@ class GroundRun:
     seat_acceleration: np.ndarray
     weight: float
     states: np.ndarray = field(repr=False, default=None)
+    method: str = ""
 
     @property
     def peak_strut_load(self) -> np.ndarray:
@@ -147,7 +151,8 @@ class GroundRun:
         -------
         str
         """
-        rows = [f"{self.kind}: {self.time[-1]:.3g} s, load factor {self.load_factor:.3f}",
+        rows = [f"{self.kind}: {self.time[-1]:.3g} s, load factor {self.load_factor:.3f}"
+                + (f" (integrated by {self.method})" if self.method else ""),
                 f"{'gear':<8}{'strut kN':>10}{'tyre kN':>10}{'stroke m':>10}{'top m':>9}"
                 f"{'bottom m':>10}{'airborne s':>12}"]
         for i, g in enumerate(self.gears):
@@ -197,7 +202,7 @@ class GroundRun:
         return control_plot([lines], [[ax]], ax.figure, legend)
 
 
-def ground_runs(plant: GroundPlant, kind, t, Y, R, RD, lift, U=None) -> list[GroundRun]:
+def ground_runs(plant: GroundPlant, kind, t, Y, R, RD, lift, U=None, method="") -> list[GroundRun]:
     """The :class:`GroundRun` of each run of a batch, from its states at the full steps.
 
     Parameters
@@ -216,6 +221,8 @@ def ground_runs(plant: GroundPlant, kind, t, Y, R, RD, lift, U=None) -> list[Gro
         Lift over weight (-); None for none.
     U : ndarray, shape (N, B, n_act), optional
         Actuator forces (N); default none.
+    method : str, optional
+        How the runs were integrated (``GroundRun.method``); default not recorded.
 
     Returns
     -------
@@ -231,5 +238,6 @@ def ground_runs(plant: GroundPlant, kind, t, Y, R, RD, lift, U=None) -> list[Gro
     for b in range(Y.shape[1]):
         out.append(GroundRun(kind if isinstance(kind, str) else kind[b], t, tuple(g.name for g in plant.gears),
                              Fs[:, b].T.copy(), Ft[:, b].T.copy(), s[:, b].T.copy(), limit[b].copy(),
-                             xdd[:, b] @ pv, xdd[:, b, seat].copy(), plant.weight, Y[:, b].copy()))
+                             xdd[:, b] @ pv, xdd[:, b, seat].copy(), plant.weight, Y[:, b].copy(),
+                             method))
     return out

@@ -183,6 +183,69 @@ def etd_matrices(plant: GroundPlant):
 METHODS = ("etdrk4", "rk4", "waveform")
 
 
+def resolve_method(plant: GroundPlant, method="auto", engine="auto") -> tuple[str, str]:
+    """The integration method and engine a run takes, ``"auto"`` resolved.
+
+    Parameters
+    ----------
+    plant : GroundPlant
+        One parameter set, or a stacked plant (:func:`~aircraft_ss.nonlinear.plant.stack_plants`).
+    method : {"auto", "etdrk4", "rk4", "waveform"}, optional
+        ``"auto"`` (default): the fastest that meets 1e-4 of every peak
+        with what is installed: ETDRK4 by its compiled kernel where numba is
+        installed (the ``[fast]`` extra) and the plant holds one parameter
+        set; otherwise the waveform method on numpy (about ten times faster
+        than ETDRK4 on numpy; its windows that do not converge are stepped
+        by ETDRK4), and ETDRK4 on numpy for a stacked plant (the waveform
+        method runs one parameter set).
+    engine : {"auto", "numpy", "numba"}, optional
+        As for :func:`integrate`; ``"numpy"`` rules the compiled kernel out.
+
+    Returns
+    -------
+    method : str
+        One of :data:`METHODS`.
+    engine : str
+        ``"numpy"`` or ``"numba"``.
+
+    Raises
+    ------
+    ValueError
+        For an unknown method or engine.
+
+    Examples
+    --------
+    >>> from aircraft_ss.model import paper_model
+    >>> from aircraft_ss.nonlinear import GroundPlant
+    >>> resolve_method(GroundPlant(paper_model()), engine="numpy")
+    ('waveform', 'numpy')
+    >>> resolve_method(GroundPlant(paper_model()), "rk4", engine="numpy")
+    ('rk4', 'numpy')
+    """
+    if method != "auto" and method not in METHODS:
+        raise ValueError(f"method must be 'auto' or one of {', '.join(map(repr, METHODS))}, "
+                         f"got {method!r}")
+    if engine not in ("auto", "numpy", "numba"):
+        raise ValueError(f"engine must be 'auto', 'numpy' or 'numba', got {engine!r}")
+    stacked = bool(getattr(plant, "stacked", 0))
+    if method == "auto":
+        if engine == "numba":
+            return "etdrk4", "numba"
+        if engine == "auto" and not stacked:
+            from ._kernels import compiled
+
+            if compiled("etdrk4") is not None:
+                return "etdrk4", "numba"
+        return ("etdrk4" if stacked else "waveform"), "numpy"
+    if engine == "auto":
+        if method == "waveform" or stacked:
+            return method, "numpy"
+        from ._kernels import compiled
+
+        return method, ("numba" if compiled(method) is not None else "numpy")
+    return method, engine
+
+
 def integrate(plant: GroundPlant, y0, dt, R, lift=None, U=None, method="etdrk4", engine="auto"):
     """Integrate a stack of runs at a fixed step, vectorised over runs.
 
@@ -202,7 +265,8 @@ def integrate(plant: GroundPlant, y0, dt, R, lift=None, U=None, method="etdrk4",
         Lift over weight (-) at the half steps; default none.
     U : ndarray, shape (2N + 1, B, n_act), optional
         Actuator forces (N) at the half steps; default none.
-    method : {"etdrk4", "rk4", "waveform"}, optional
+    method : {"etdrk4", "rk4", "waveform", "auto"}, optional
+        ``"auto"``: as :func:`resolve_method` chooses.
         ``"etdrk4"`` (default): fourth-order exponential time differencing
         (Cox and Matthews, 2002) about the static equilibrium; the linear
         part of the plant (its stiff strut-damping poles included) and the
@@ -239,6 +303,8 @@ def integrate(plant: GroundPlant, y0, dt, R, lift=None, U=None, method="etdrk4",
     >>> print(Y.shape, f"fuselage up {Y[-1, 0, 3] * 1e3:.1f} mm after 3 s")
     (3001, 1, 22) fuselage up 10.1 mm after 3 s
     """
+    if method == "auto":
+        method, engine = resolve_method(plant, method, engine)
     dt = plant.check_step(dt, method=method)
     y0 = np.atleast_2d(np.asarray(y0, dtype=float))
     nh = R.shape[0]

@@ -10,6 +10,7 @@ import numpy as np
 
 from .._checks import positive
 from .groundrun import PILOT_LIMIT
+from .integrators import resolve_method
 from .scenarios import taxi_runs
 
 if TYPE_CHECKING:
@@ -35,6 +36,8 @@ class MonteCarloResult:
         Peak pilot-station acceleration (m/s^2).
     a_w : ndarray, shape (runs,)
         ISO 2631-1 weighted r.m.s. seat acceleration (m/s^2).
+    method : str
+        How the runs were integrated, ``"<method> (<engine>)"``.
     """
 
     gears: tuple
@@ -43,6 +46,7 @@ class MonteCarloResult:
     airborne_time: np.ndarray
     pilot_peak: np.ndarray
     a_w: np.ndarray
+    method: str = ""
 
     def table(self) -> list[dict]:
         """One row per run (the package's ``table()``: rows as dicts).
@@ -73,7 +77,8 @@ class MonteCarloResult:
         """
         rows = [f"{len(self.load_factor)} runs: load factor mean {self.load_factor.mean():.3f}, "
                 f"max {self.load_factor.max():.3f}; pilot station over 0.4 g in "
-                f"{int((self.pilot_peak > PILOT_LIMIT).sum())} runs; seat a_w mean {self.a_w.mean():.3g} m/s^2"]
+                f"{int((self.pilot_peak > PILOT_LIMIT).sum())} runs; seat a_w mean {self.a_w.mean():.3g} m/s^2"
+                + (f" (integrated by {self.method})" if self.method else "")]
         for i, g in enumerate(self.gears):
             rows.append(f"  {g:<8} peak strut load max {self.peak_strut_load[:, i].max() / 1e3:8.2f} kN, "
                         f"airborne max {self.airborne_time[:, i].max():.3f} s")
@@ -105,7 +110,7 @@ class MonteCarloResult:
         return control_plot([list(bars)], [[ax]], ax.figure)
 
 
-def _summaries(plant, profiles, speed, duration, dt, tracks, engine="auto", method="etdrk4"):
+def _summaries(plant, profiles, speed, duration, dt, tracks, engine="auto", method="auto"):
     runs = taxi_runs(plant, profiles, speed, duration, dt, tracks, engine, method)
     return (np.array([r.peak_strut_load for r in runs]), np.array([r.load_factor for r in runs]),
             np.array([r.airborne_time for r in runs]), np.array([r.pilot_peak for r in runs]),
@@ -113,7 +118,7 @@ def _summaries(plant, profiles, speed, duration, dt, tracks, engine="auto", meth
 
 
 def monte_carlo(plant: GroundPlant, profiles, speed, duration=None, dt=1e-3, tracks=1, batch=16,
-                executor=None, engine="auto", method="etdrk4") -> MonteCarloResult:
+                executor=None, engine="auto", method="auto") -> MonteCarloResult:
     """Nonlinear taxi runs over many runways, in batches, optionally in parallel.
 
     Parameters
@@ -157,14 +162,10 @@ def monte_carlo(plant: GroundPlant, profiles, speed, duration=None, dt=1e-3, tra
         V = positive("speed", speed, "m/s")
         length = min(min(p.length for p in ([q] if tracks == 1 else q)) for q in profiles)
         duration = (length + runway_geometry(plant.model).wheelbase) / V
-    if engine == "auto":
-        from ._kernels import compiled
-
-        engine = ("numba" if compiled(method) is not None and not getattr(plant, "stacked", 0)
-                  and method != "waveform" else "numpy")
+    method, engine = resolve_method(plant, method, engine)
     chunks = [profiles[i:i + batch] for i in range(0, len(profiles), batch)]
     args = ([plant] * len(chunks), chunks, [speed] * len(chunks), [duration] * len(chunks),
             [dt] * len(chunks), [tracks] * len(chunks), [engine] * len(chunks), [method] * len(chunks))
     parts = list(map(_summaries, *args) if executor is None else executor.map(_summaries, *args))
     cat = [np.concatenate([p[i] for p in parts]) for i in range(5)]
-    return MonteCarloResult(tuple(g.name for g in plant.gears), *cat)
+    return MonteCarloResult(tuple(g.name for g in plant.gears), *cat, method=f"{method} ({engine})")

@@ -10,7 +10,7 @@ import numpy as np
 from .._checks import number, positive
 from ..exceptions import ModelError
 from .groundrun import ground_runs
-from .integrators import integrate
+from .integrators import integrate, resolve_method
 
 if TYPE_CHECKING:
     from .groundrun import GroundRun
@@ -60,7 +60,7 @@ def airborne_state(plant: GroundPlant, sink_rate: float = 0.0) -> np.ndarray:
     return np.r_[x, -number("sink_rate", sink_rate, "m/s") * plant.rise]
 
 
-def landing_run(plant: GroundPlant, sink_rate, duration=1.5, dt=2.5e-4, method="etdrk4") -> GroundRun:
+def landing_run(plant: GroundPlant, sink_rate, duration=1.5, dt=2.5e-4, method="auto") -> GroundRun:
     """Touchdown at a sink rate, lift equal to weight, gear extended and tyres unloaded.
 
     Parameters
@@ -73,8 +73,10 @@ def landing_run(plant: GroundPlant, sink_rate, duration=1.5, dt=2.5e-4, method="
         Length of the run (s); default 1.5.
     dt : float, optional
         Step (s); default 0.25 ms.
-    method : {"etdrk4", "rk4", "waveform"}, optional
-        Integration method (:func:`integrate`).
+    method : {"auto", "etdrk4", "rk4", "waveform"}, optional
+        Integration method (:func:`integrate`); default ``"auto"``, the
+        fastest installed (:func:`resolve_method`). ``GroundRun.method``
+        says which ran.
 
     Returns
     -------
@@ -101,8 +103,10 @@ def landing_run(plant: GroundPlant, sink_rate, duration=1.5, dt=2.5e-4, method="
     ng = len(plant.model.ground_inputs)
     R = np.zeros((2 * N + 1, 1, ng))
     lift = np.ones((2 * N + 1, 1))
-    Y = integrate(plant, airborne_state(plant, vs)[None], dt, R, lift, method=method)
-    return ground_runs(plant, f"landing at {vs:g} m/s", np.arange(N + 1) * dt, Y, R[::2], R[::2], lift[::2])[0]
+    method, engine = resolve_method(plant, method)
+    Y = integrate(plant, airborne_state(plant, vs)[None], dt, R, lift, method=method, engine=engine)
+    return ground_runs(plant, f"landing at {vs:g} m/s", np.arange(N + 1) * dt, Y, R[::2], R[::2], lift[::2],
+                       method=f"{method} ({engine})")[0]
 
 
 def _profile_rate(p, x):
@@ -163,7 +167,7 @@ def runway_inputs(plant: GroundPlant, profile, distance, speed, tracks=1):
 
 
 def taxi_runs(plant: GroundPlant, profiles, speed, duration=None, dt=1e-3, tracks=1,
-              engine="auto", method="etdrk4") -> list[GroundRun]:
+              engine="auto", method="auto") -> list[GroundRun]:
     """Taxi runs at constant speed over several runways at once (one batch).
 
     Parameters
@@ -179,15 +183,17 @@ def taxi_runs(plant: GroundPlant, profiles, speed, duration=None, dt=1e-3, track
         shortest profile.
     dt : float, optional
         Step (s); default 1 ms. For the paper model the strut damping puts
-        a real pole at about -2500 1/s: ETDRK4 (the default method)
+        a real pole at about -2500 1/s: ETDRK4 (and the waveform method on its split)
         integrates it exactly and agrees with a tight ``solve_ivp`` run to
         2e-5 of the strut-load peak at 1 ms on ISO 8608 class C; RK4 at 1 ms
         (``h |lambda| = 2.5``) is stable but agrees only to about 1e-2.
     tracks : {1, 2}, optional
     engine : {"auto", "numpy", "numba"}, optional
         As for :func:`integrate`.
-    method : {"etdrk4", "rk4", "waveform"}, optional
-        Integration method (:func:`integrate`).
+    method : {"auto", "etdrk4", "rk4", "waveform"}, optional
+        Integration method (:func:`integrate`); default ``"auto"``, the
+        fastest installed (:func:`resolve_method`). ``GroundRun.method``
+        says which ran.
 
     Returns
     -------
@@ -205,6 +211,7 @@ def taxi_runs(plant: GroundPlant, profiles, speed, duration=None, dt=1e-3, track
         length = min(min(p.length for p in ([q] if tracks == 1 else q)) for q in profiles)
         duration = (length + geometry.wheelbase) / V
     T = positive("duration", duration, "s")
+    method, engine = resolve_method(plant, method, engine)
     dt = plant.check_step(dt, method)
     N = max(int(math.ceil(T / dt - 1e-9)), 1)
     th = np.arange(2 * N + 1) * dt / 2
@@ -213,11 +220,12 @@ def taxi_runs(plant: GroundPlant, profiles, speed, duration=None, dt=1e-3, track
     RD = np.stack([rd for _, rd in RR], axis=1)
     y0 = np.zeros((len(profiles), 2 * plant.model.n))
     Y = integrate(plant, y0, dt, R, method=method, engine=engine)
-    return ground_runs(plant, f"taxi at {V:g} m/s", th[::2], Y, R[::2], RD[::2], None)
+    return ground_runs(plant, f"taxi at {V:g} m/s", th[::2], Y, R[::2], RD[::2], None,
+                       method=f"{method} ({engine})")
 
 
 def taxi_run(plant: GroundPlant, profile, speed, duration=None, dt=1e-3, tracks=1,
-         method="etdrk4") -> GroundRun:
+         method="auto") -> GroundRun:
     """A nonlinear taxi run at constant speed (see :func:`taxi_runs`).
 
     Parameters
@@ -233,8 +241,10 @@ def taxi_run(plant: GroundPlant, profile, speed, duration=None, dt=1e-3, tracks=
         Step (s); default 1 ms.
     tracks : {1, 2}, optional
         Number of runway tracks (-).
-    method : {"etdrk4", "rk4", "waveform"}, optional
-        Integration method (:func:`integrate`).
+    method : {"auto", "etdrk4", "rk4", "waveform"}, optional
+        Integration method (:func:`integrate`); default ``"auto"``, the
+        fastest installed (:func:`resolve_method`). ``GroundRun.method``
+        says which ran.
 
     Returns
     -------
@@ -255,7 +265,7 @@ def taxi_run(plant: GroundPlant, profile, speed, duration=None, dt=1e-3, tracks=
 
 
 def takeoff_run(plant: GroundPlant, profile, liftoff_speed, acceleration, start_speed=0.0, dt=1e-3,
-            tracks=1, method="etdrk4") -> GroundRun:
+            tracks=1, method="auto") -> GroundRun:
     """A take-off run: constant acceleration to lift-off, lift growing with the speed squared.
 
     Parameters
@@ -272,8 +282,10 @@ def takeoff_run(plant: GroundPlant, profile, liftoff_speed, acceleration, start_
     dt : float, optional
         Step (s); default 1 ms.
     tracks : {1, 2}, optional
-    method : {"etdrk4", "rk4", "waveform"}, optional
-        Integration method (:func:`integrate`).
+    method : {"auto", "etdrk4", "rk4", "waveform"}, optional
+        Integration method (:func:`integrate`); default ``"auto"``, the
+        fastest installed (:func:`resolve_method`). ``GroundRun.method``
+        says which ran.
 
     Returns
     -------
@@ -303,6 +315,7 @@ def takeoff_run(plant: GroundPlant, profile, liftoff_speed, acceleration, start_
     if not Vlo > V0:
         raise ValueError(f"liftoff_speed = {Vlo:g} m/s must exceed start_speed = {V0:g} m/s")
     a = positive("acceleration", acceleration, "m/s^2")
+    method, engine = resolve_method(plant, method)
     dt = plant.check_step(dt, method)
     T = (Vlo - V0) / a
     N = max(int(math.ceil(T / dt - 1e-9)), 1)
@@ -310,9 +323,11 @@ def takeoff_run(plant: GroundPlant, profile, liftoff_speed, acceleration, start_
     V = V0 + a * th
     R, RD = runway_inputs(plant, profile, V0 * th + a * th ** 2 / 2, V, tracks)
     lift = (V / Vlo) ** 2
-    Y = integrate(plant, np.zeros((1, 2 * plant.model.n)), dt, R[:, None], lift[:, None], method=method)
+    Y = integrate(plant, np.zeros((1, 2 * plant.model.n)), dt, R[:, None], lift[:, None], method=method,
+                  engine=engine)
     kind = f"take-off {V0:g} to {Vlo:g} m/s at {a:g} m/s^2"
-    return ground_runs(plant, kind, th[::2], Y, R[::2, None], RD[::2, None], lift[::2, None])[0]
+    return ground_runs(plant, kind, th[::2], Y, R[::2, None], RD[::2, None], lift[::2, None],
+                       method=f"{method} ({engine})")[0]
 
 
 def taxi_reference(plant: GroundPlant, profile, speed, t, tracks=1, rtol=1e-8, atol=1e-12) -> np.ndarray:

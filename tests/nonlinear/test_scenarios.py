@@ -214,8 +214,9 @@ def test_a_step_too_coarse_is_refused(plant):
     assert 2000 < lam < 3000 and plant.stiffest_rate("etdrk4") < lam / 2
     with pytest.raises(ValueError, match="too coarse for the stiffest mode"):
         taxi_run(plant, bump, 20.0, dt=1.5e-3, method="rk4")
-    taxi_run(plant, bump, 20.0, dt=1.5e-3)  # fine for ETDRK4
-    with pytest.raises(ValueError, match="method must be one of 'etdrk4', 'rk4', 'waveform'"):
+    taxi_run(plant, bump, 20.0, dt=1.5e-3, method="etdrk4")  # fine for ETDRK4
+    taxi_run(plant, bump, 20.0, dt=1.5e-3)  # and for the default
+    with pytest.raises(ValueError, match="method must be 'auto' or one of 'etdrk4', 'rk4', 'waveform'"):
         taxi_run(plant, bump, 20.0, method="euler")
 
 
