@@ -30,6 +30,7 @@ import scipy.linalg
 import scipy.signal
 
 from .._checks import frequencies, time_grid
+from .blasthreads import blas_threads
 
 __all__ = [
     "COND_MAX",
@@ -180,8 +181,8 @@ class ModalForm:
         if n:
             self.Ab, (self.scale, self.perm) = scipy.linalg.matrix_balance(
                 A, permute=True, scale=True, separate=True)
-            self.lam, self.V = np.linalg.eig(self.Ab)
-            with np.errstate(all="ignore"):
+            with blas_threads(1), np.errstate(all="ignore"):  # small: threads only wait
+                self.lam, self.V = np.linalg.eig(self.Ab)
                 self.cond = float(np.linalg.cond(self.V))
             if not np.isfinite(self.cond):
                 self.cond = math.inf
@@ -373,7 +374,8 @@ def _modal_fresp(mf, Bb, Cb, D, s):
         np.multiply(2.0 * (s[None, :] - lc.real), q, out=right[nr:nr + nc])
         np.multiply(-2.0 * lc.imag, q, out=right[nr + nc:nr + 2 * nc])
         right[-1] = 1.0
-        H = (left @ right.view(float)).view(complex).reshape(p, m, s.size)
+        with blas_threads(1):    # a thin product: threads only wait for each other
+            H = (left @ right.view(float)).view(complex).reshape(p, m, s.size)
     # jw can only meet an eigenvalue on the imaginary axis
     on_axis = lam[lam.real == 0]
     at_pole = np.zeros(s.size, dtype=bool)
@@ -680,11 +682,30 @@ def _modal_simulation(mf, B, C, D, h, U, x0):
     Pz = np.hstack([P[:, real_modes].real, 2.0 * P[:, pairs].real,
                     -2.0 * P[:, pairs].imag])
     CD = np.hstack([C, D])
+    # outputs that are a state or an input (a unit row of [C D]) are copied,
+    # the others computed: one product of the rows that need it
+    nonzero = CD != 0
+    unit = (nonzero.sum(axis=1) == 1) & (np.abs(CD).max(axis=1, initial=0.0) == 1.0) \
+        & ((CD == 1.0).sum(axis=1) == 1)
+    copied, source = np.flatnonzero(unit), np.argmax(CD[unit], axis=1)
+    computed = np.flatnonzero(~unit)
+    CDc = np.ascontiguousarray(CD[computed])
 
     X = np.empty((n, nsteps))
     Y = np.empty((C.shape[0], nsteps))
     Z = np.empty((nr + 2 * nc, min(_BLOCK, nsteps)))  # [z_r; Re z_c; Im z_c]
     XU = np.empty((n + m, Z.shape[1]))
+    with blas_threads(1):   # small products: threads only wait for each other
+        _modal_blocks(nsteps, U, Gr, Gc, filters_r, filters_c, zi_r, zi_c, Z, XU, Pz, X, Y,
+                      copied, source, computed, CDc)
+    return X, Y
+
+
+def _modal_blocks(nsteps, U, Gr, Gc, filters_r, filters_c, zi_r, zi_c, Z, XU, Pz, X, Y,
+                  copied, source, computed, CDc):
+    """The block loop of :func:`_modal_simulation` (filters, states and outputs)."""
+    n = X.shape[0]
+    nr, nc = len(filters_r), len(filters_c)
     for start in range(0, nsteps, _BLOCK):
         stop = min(start + _BLOCK, nsteps)
         width = stop - start
@@ -693,17 +714,17 @@ def _modal_simulation(mf, B, C, D, h, U, x0):
         for row, (num, den) in enumerate(filters_r):
             Z[row, :width], zi_r[row] = scipy.signal.lfilter(
                 num, den, v[row], zi=zi_r[row])
-        v = Gc @ u
+        v = Gc.real @ u + 1j * (Gc.imag @ u)    # two real products, not a complex one
         for row, (num, den) in enumerate(filters_c):
             z, zi_c[row] = scipy.signal.lfilter(num, den, v[row],
                                                 zi=zi_c[row])
             Z[nr + row, :width] = z.real
             Z[nr + nc + row, :width] = z.imag
-        XU[:n, :width] = Pz @ Z[:, :width]
+        np.matmul(Pz, Z[:, :width], out=XU[:n, :width])
         XU[n:, :width] = u
         X[:, start:stop] = XU[:n, :width]
-        Y[:, start:stop] = CD @ XU[:, :width]
-    return X, Y
+        Y[copied, start:stop] = XU[source, :width]
+        Y[computed, start:stop] = CDc @ XU[:, :width]
 
 
 def modal_forced_response(sys, T, U=0.0, X0=0.0, *, return_x=None,
