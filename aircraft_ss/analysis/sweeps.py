@@ -11,6 +11,7 @@ import numpy as np
 import scipy.linalg
 import scipy.optimize
 
+from ..algorithms.blasthreads import blas_threads
 from ..algorithms.eigen import batched_eigh, track_modes
 from ..exceptions import ModelError
 from ..model.assembly import Assembly, assemble
@@ -661,7 +662,8 @@ def sweep(model, params: Mapping[str, object], modes: bool = False, damping_meth
     design = sweep_design(desc, params)
     timings = {}
     t0 = time.perf_counter()
-    a = assemble(desc, design.values)
+    with blas_threads(1):   # thin (N, links) products: BLAS threads only wait for each other
+        a = assemble(desc, design.values)
     t1 = time.perf_counter()
     timings["assemble"] = t1 - t0
     w2, S = solve_variants(design, a, vectors=bool(modes or track or method), beams=bool(desc.beams))

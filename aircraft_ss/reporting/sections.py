@@ -173,8 +173,8 @@ def _nonlinear_speed(plant) -> dict:
         rows.append(f"| {name} | {per:.3g} | {per_ref / per:.0f} | {err:.1e} |")
     caption = (f"Speed, measured in this run (shared machines vary): a taxi over ISO 8608 class C at "
                f"{V:g} m/s, each method over {T:g} s or 1 s, `solve_ivp` (RK45, rtol 1e-8) over "
-               f"{T_ref:g} s ({per_ref:.3g} s per simulated second); `benchmarks/bench_nonlinear.py` "
-               "times 60 s runs and batches:")
+               f"{T_ref:g} s ({per_ref:.3g} s per simulated second); `benchmarks/run.py` "
+               "times 60 s runs:")
     return {"caption": caption, "rows": rows}
 
 
