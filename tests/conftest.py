@@ -13,6 +13,30 @@ def model():
 
 
 @pytest.fixture(scope="session")
+def ground_plant(model):
+    """The paper model on its nonlinear gears, built once (its step matrices cached on it)."""
+    from aircraft_ss.nonlinear import GroundPlant
+
+    return GroundPlant(model)
+
+
+@pytest.fixture(scope="session")
+def paper_lqr(model):
+    """The LQR design of the paper model, designed once per session."""
+    from aircraft_ss.active import lqr_design
+
+    return lqr_design(model)
+
+
+@pytest.fixture(scope="session")
+def paper_lqg(model):
+    """The LQG design of the paper model, designed once per session."""
+    from aircraft_ss.active import lqg_design
+
+    return lqg_design(model)
+
+
+@pytest.fixture(scope="session")
 def table2():
     import numpy as np
 

@@ -10,22 +10,20 @@ import numpy as np
 import pytest
 
 from aircraft_ss.excitation import profiles as runway
-from aircraft_ss.model import paper_model
+from aircraft_ss.nonlinear import _kernels as _groundkernel
 from aircraft_ss.nonlinear import (
-    GroundPlant,
     monte_carlo,
     resolve_method,
     stack_plants,
 )
-from aircraft_ss.nonlinear import _kernels as _groundkernel
 from aircraft_ss.nonlinear.scenarios import landing_run as landing
 from aircraft_ss.nonlinear.scenarios import takeoff_run as takeoff
 from aircraft_ss.nonlinear.scenarios import taxi_run as taxi
 
 
 @pytest.fixture(scope="module")
-def plant():
-    return GroundPlant(paper_model())
+def plant(ground_plant):
+    return ground_plant          # the session's (tests/conftest.py)
 
 
 @pytest.fixture
@@ -67,6 +65,7 @@ def test_default_taxi_on_numpy_is_the_waveform_and_meets_etdrk4(plant, no_numba)
     np.testing.assert_allclose(a, b, rtol=1e-4)
 
 
+@pytest.mark.slow
 def test_every_run_says_how_it_was_integrated(plant, no_numba):
     bump = runway.one_minus_cosine(0.02, 5.0, total_length=20.0)
     assert landing(plant, 2.0, duration=0.3).method == "waveform (numpy)"

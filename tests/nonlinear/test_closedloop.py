@@ -3,27 +3,21 @@
 import numpy as np
 import pytest
 
-from aircraft_ss import active, paper_model
 from aircraft_ss.excitation import profiles as runway
-from aircraft_ss.nonlinear import GroundPlant
 from aircraft_ss.nonlinear.closedloop import ActuatorLimits, closed_loop_run, compare_nonlinear
 
 
 @pytest.fixture(scope="module")
-def model():
-    return paper_model()
+def plant(ground_plant):
+    return ground_plant          # the session's (tests/conftest.py)
 
 
 @pytest.fixture(scope="module")
-def plant(model):
-    return GroundPlant(model)
+def lqr(paper_lqr):
+    return paper_lqr
 
 
-@pytest.fixture(scope="module")
-def lqr(model):
-    return active.lqr_design(model)
-
-
+@pytest.mark.slow
 def test_small_runway_without_limits_matches_the_linear_closed_loop(plant, lqr):
     smooth = runway.iso8608("A", 60.0, seed=8608)
     cmp = compare_nonlinear(plant, [lqr], smooth, 10.0, 3.0, limits=ActuatorLimits(1e9, 2e-3))
@@ -33,6 +27,7 @@ def test_small_runway_without_limits_matches_the_linear_closed_loop(plant, lqr):
     assert cmp.saturated[0] == 0 and "SATURATES" not in cmp.text()
 
 
+@pytest.mark.slow
 def test_a_design_that_saturates_says_so(plant, lqr):
     rough = runway.iso8608("C", 60.0, seed=8608)
     limits = ActuatorLimits(force=5e3, lag=0.01)
@@ -43,8 +38,8 @@ def test_a_design_that_saturates_says_so(plant, lqr):
 
 
 @pytest.fixture(scope="module")
-def lqg(model):
-    return active.lqg_design(model)
+def lqg(paper_lqg):
+    return paper_lqg
 
 
 def test_lqg_on_the_nonlinear_plant_matches_the_linear_closed_loop(plant, lqg):
@@ -59,6 +54,7 @@ def test_lqg_on_the_nonlinear_plant_matches_the_linear_closed_loop(plant, lqg):
     assert np.abs(a - b).max() <= 1e-5 * np.abs(b).max()
 
 
+@pytest.mark.slow
 def test_etdrk4_closed_loop_equals_rk4_at_a_fine_step(plant, lqr):
     rough = runway.iso8608("C", 60.0, seed=8608)
     limits = ActuatorLimits(force=10e3)
@@ -70,6 +66,7 @@ def test_etdrk4_closed_loop_equals_rk4_at_a_fine_step(plant, lqr):
     assert np.abs(etd.force - rk4.force[:, ::4]).max() <= 1e-3 * etd.limits.force
 
 
+@pytest.mark.slow
 def test_waveform_closed_loop_equals_etdrk4(plant, lqg):
     rough = runway.iso8608("C", 60.0, seed=8608)
     limits = ActuatorLimits(force=10e3)

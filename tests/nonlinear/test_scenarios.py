@@ -5,7 +5,7 @@ import concurrent.futures
 import numpy as np
 import pytest
 
-from aircraft_ss import ModelError, paper_model
+from aircraft_ss import ModelError
 from aircraft_ss.excitation import profiles as runway
 from aircraft_ss.excitation import taxi as linear_taxi
 from aircraft_ss.model.gearlaws import G, OleoStrut, Tyre, calibrate_oleo
@@ -24,13 +24,8 @@ from aircraft_ss.nonlinear.droptest import drop_test
 
 
 @pytest.fixture(scope="module")
-def model():
-    return paper_model()
-
-
-@pytest.fixture(scope="module")
-def plant(model):
-    return GroundPlant(model)
+def plant(ground_plant):
+    return ground_plant          # the session's (tests/conftest.py)
 
 
 def link_kc(model, name):
@@ -158,6 +153,7 @@ def test_drop_test_conserves_energy_with_an_oleo_efficiency(plant, model, gear):
 
 # -- runs ------------------------------------------------------------------------------
 
+@pytest.mark.slow
 def test_landing_loads_grow_with_sink_rate_and_tyres_never_pull(plant):
     runs = [landing_run(plant, vs, duration=0.6) for vs in (1.0, 3.0)]
     for run in runs:
@@ -220,17 +216,30 @@ def test_a_step_too_coarse_is_refused(plant):
         taxi_run(plant, bump, 20.0, method="euler")
 
 
+#: solve_ivp references (tight RK45, the slowest part of these tests), one per runway
+#: and time grid: the tests that compare several integrators with one reference share it
+_REFERENCES = {}
+
+
+def _reference(plant, profile, t):
+    key = (id(plant), profile.height.tobytes(), profile.spacing, t[0], t[-1], t.size)
+    if key not in _REFERENCES:
+        ref = taxi_reference(plant, profile, 20.0, t)
+        _REFERENCES[key] = ref, plant.accelerations(ref, *runway_inputs(plant, profile, 20.0 * t, 20.0))
+    return _REFERENCES[key]
+
+
 def _agreement(plant, profile, run, every):
     """Largest difference over peak of strut and tyre loads, strokes, pilot acceleration."""
     t = run.time[::every]
-    ref = taxi_reference(plant, profile, 20.0, t)
-    xdd, q = plant.accelerations(ref, *runway_inputs(plant, profile, 20.0 * t, 20.0))
+    _, (xdd, q) = _reference(plant, profile, t)
     pv = plant.model.point_vector(plant.model.topology.occupant().point)
     return np.array([np.abs(got - want).max() / np.abs(want).max() for got, want in (
         (run.strut_force[:, ::every], q[4].T), (run.tyre_force[:, ::every], q[5].T),
         (run.stroke[:, ::every], q[0].T), (run.pilot_acceleration[::every], xdd @ pv))])
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("method, dt, tol", [("etdrk4", 5e-4, 1e-4), ("rk4", 5e-4, 1e-4),
                                              ("etdrk4", 1e-3, 4e-4), ("rk4", 1e-3, 1.5e-3)])
 def test_integrators_agree_with_solve_ivp_through_lift_off(plant, method, dt, tol):
@@ -240,6 +249,7 @@ def test_integrators_agree_with_solve_ivp_through_lift_off(plant, method, dt, to
     assert np.all(run.airborne_time > 0)
 
 
+@pytest.mark.slow
 def test_etdrk4_at_1ms_agrees_with_solve_ivp_on_a_rough_runway(plant):
     # ISO 8608 class C at 20 m/s, the tyres in contact: the linear strut-damping pole
     # (-2500 1/s) stepped exactly, ETDRK4 holds 1e-4 of every peak at 1 ms where RK4 misses
@@ -251,6 +261,7 @@ def test_etdrk4_at_1ms_agrees_with_solve_ivp_on_a_rough_runway(plant):
     assert err_rk4[0] > 10 * err_etd[0]  # the strut load, where the stiff pole shows
 
 
+@pytest.mark.slow
 def test_waveform_agrees_with_etdrk4_and_solve_ivp(plant):
     from aircraft_ss.algorithms.expint import Waveform
     from aircraft_ss.nonlinear.integrators import _stepper
@@ -287,6 +298,7 @@ def test_waveform_converges_at_high_order_where_the_tyre_damping_ramps(plant):
     assert diff[0] < 1e-5 and diff[1] < diff[0] / 4
 
 
+@pytest.mark.slow
 def test_waveform_through_lift_off_and_its_etdrk4_fallback(plant):
     from aircraft_ss.algorithms.expint import Waveform
     from aircraft_ss.nonlinear import etd_matrices, remainder_function
@@ -402,6 +414,7 @@ def test_linear_landing_holds_at_high_sink_rates_only(plant):
     assert cmp.difference[0].max() > 0.1 > cmp.difference[1].max()
 
 
+@pytest.mark.slow
 def test_iosystem_run_by_python_control_equals_rk4(plant):
     import control
 
@@ -422,6 +435,7 @@ def test_iosystem_run_by_python_control_equals_rk4(plant):
     assert np.abs(y["floor_ddot"] - run.pilot_acceleration).max() <= 1e-3 * run.pilot_peak
 
 
+@pytest.mark.slow
 def test_monte_carlo_on_a_dask_cluster_equals_serial(plant):
     distributed = pytest.importorskip("dask.distributed")
     profiles = [runway.iso8608("C", 40.0, seed=s) for s in range(2)]
