@@ -228,7 +228,12 @@ def taxi_cases(quick):
         finally:
             _groundkernel.compiled = saved
 
-    method = numpy_default().method
+    saved = _groundkernel.compiled
+    _groundkernel.compiled = lambda method="rk4": None
+    try:
+        method = "{} ({})".format(*resolve_method(plant))
+    finally:
+        _groundkernel.compiled = saved
     cases = [Case("taxi_numpy", f"nonlinear taxi, {duration:g} s at 1 ms, ISO 8608 class C at {speed:g} m/s, "
                   "numpy alone", f"`taxi` at its defaults ({method})", "ETDRK4 on numpy (the former default)",
                   numpy_default,

@@ -42,6 +42,7 @@ def lqg(paper_lqg):
     return paper_lqg
 
 
+@pytest.mark.slow
 def test_lqg_on_the_nonlinear_plant_matches_the_linear_closed_loop(plant, lqg):
     # its Kalman filter has a pole near -1.5e5 1/s: ETDRK4 steps the linearised loop
     # exactly, so 1 ms is enough, and halving the step changes nothing visible
