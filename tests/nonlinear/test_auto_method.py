@@ -73,3 +73,14 @@ def test_every_run_says_how_it_was_integrated(plant, no_numba):
     assert taxi(plant, bump, 20.0, method="rk4", dt=2.5e-4).method == "rk4 (numpy)"
     mc = monte_carlo(plant, [bump, bump], 20.0, duration=0.5)
     assert mc.method == "waveform (numpy)" and "integrated by waveform (numpy)" in mc.text()
+
+
+def test_a_closed_loop_says_how_it_was_integrated(plant, paper_lqr):
+    from aircraft_ss.nonlinear.closedloop import closed_loop_run
+
+    bump = runway.one_minus_cosine(0.02, 5.0, total_length=20.0)
+    auto = closed_loop_run(plant, paper_lqr, bump, 20.0, 0.3)
+    assert auto.run.method == "waveform (numpy)"       # the closed loop has no compiled kernel
+    etd = closed_loop_run(plant, paper_lqr, bump, 20.0, 0.3, method="etdrk4")
+    assert etd.run.method == "etdrk4 (numpy)"
+    assert np.abs(auto.force - etd.force).max() <= 1e-4 * np.abs(etd.force).max()
