@@ -24,8 +24,10 @@ half its value on a quiet machine) and exits 1 when one is below.
 ``taxi_solve_ivp`` runs at full size only; ``taxi_numba`` where numba is
 installed.
 
-This script replaces the former ``benchmarks/bench_*.py`` scripts (their
-cases are here).
+This script replaces the former ``bench_parametric.py``,
+``bench_responses.py``, ``bench_flexible.py`` and ``bench_nonlinear.py``
+(their cases are here; their RK4 rows, batches of 16 runs and the 0.5 ms
+step are not).
 """
 
 from __future__ import annotations
