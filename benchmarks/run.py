@@ -65,6 +65,7 @@ class Case:
     agreement: object = None          # (ours_result, counterpart_result) -> float
     agreement_label: str = "relative"
     scale: float = 1.0                # counterpart time scaled by this (a timed subset)
+    most: int | None = None           # at most this many rounds (a slow counterpart)
     extra: dict = field(default_factory=dict)
 
 
@@ -248,7 +249,7 @@ def taxi_cases(quick):
         cases.append(Case("taxi_solve_ivp", "same, against `scipy.integrate.solve_ivp`", f"`taxi` at its "
                           f"defaults ({method})", "`solve_ivp` RK45 at rtol 1e-8 (timed over 3 s, scaled)",
                           numpy_default, lambda: taxi_reference(plant, profile, speed, tr),
-                          scale=duration / 3.0))
+                          scale=duration / 3.0, most=1))
     if resolve_method(plant)[1] == "numba":
         taxi_runs(plant, [profile], speed, 0.05)         # compile (cached)
         cases.append(Case("taxi_numba", "same, with numba (`[fast]` extra)", "`taxi` at its defaults "
@@ -285,6 +286,8 @@ def best_interleaved(case: Case, repeats: int):
     best_o = best_c = np.inf
     out_o = out_c = None
     spent, i = 0.0, 0
+    if case.most is not None:
+        repeats = min(repeats, case.most)
     while i < repeats or (spent < SHORT and i < MAX_REPEATS):
         order = ((case.ours, "o"), (case.counterpart, "c"))
         for func, who in (order if i % 2 == 0 else order[::-1]):
