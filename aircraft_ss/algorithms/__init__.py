@@ -10,6 +10,7 @@ from .._deprecation import lazy_module
 _EXPORTS = {
     'batched_eigh': '.eigen',
     'blas_threads': '.blasthreads',
+    'machine_busy': '.blasthreads',
     'mac_matrix': '.eigen',
     'track_modes': '.eigen',
     'COND_MAX': '.fastresponse',

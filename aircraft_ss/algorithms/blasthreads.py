@@ -9,7 +9,9 @@ one thread). :func:`blas_threads` runs a block of code with fewer BLAS
 threads and restores the count on exit. OpenBLAS holds the count for the
 whole process (in the pthreads builds numpy and scipy ship), so BLAS calls
 made by other threads meanwhile are limited too. Without an OpenBLAS that
-can be found it does nothing.
+can be found it does nothing. ``when_busy=True`` limits the threads only
+while the load average is at least one per core (:func:`machine_busy`): for
+wide products, which threads do speed up on idle cores.
 """
 
 from __future__ import annotations
@@ -20,7 +22,7 @@ import glob
 import os
 import sys
 
-__all__ = ["blas_threads"]
+__all__ = ["blas_threads", "machine_busy"]
 
 _LIBS = None   # the OpenBLAS libraries found, found once on first use
 
@@ -80,14 +82,38 @@ def _libraries():
     return _LIBS
 
 
+def machine_busy() -> bool:
+    """Whether the 1-minute load average is at least the number of cores.
+
+    Returns
+    -------
+    bool
+        True when every core already has a runnable process (BLAS threads
+        would then wait for each other); False where the load average is
+        not available.
+
+    Examples
+    --------
+    >>> isinstance(machine_busy(), bool)
+    True
+    """
+    try:
+        return os.getloadavg()[0] >= (os.cpu_count() or 1)
+    except (OSError, AttributeError):
+        return False
+
+
 @contextlib.contextmanager
-def blas_threads(n: int = 1):
+def blas_threads(n: int = 1, *, when_busy: bool = False):
     """Run the block with at most ``n`` OpenBLAS threads, then restore the count.
 
     Parameters
     ----------
     n : int, optional
         Threads (-) for the BLAS calls made inside the block; default 1.
+    when_busy : bool, optional
+        Limit them only while :func:`machine_busy` (wide products, which
+        threads speed up on idle cores); default False: always.
 
     Yields
     ------
@@ -106,7 +132,7 @@ def blas_threads(n: int = 1):
     if n < 1:
         raise ValueError(f"n must be a positive number of threads, got {n!r}")
     restore = []
-    for local, setter, getter in _libraries():
+    for local, setter, getter in ([] if when_busy and not machine_busy() else _libraries()):
         if local is not None:
             old = local(n)
             restore.append((local, old))

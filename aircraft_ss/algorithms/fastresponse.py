@@ -374,7 +374,7 @@ def _modal_fresp(mf, Bb, Cb, D, s):
         np.multiply(2.0 * (s[None, :] - lc.real), q, out=right[nr:nr + nc])
         np.multiply(-2.0 * lc.imag, q, out=right[nr + nc:nr + 2 * nc])
         right[-1] = 1.0
-        with blas_threads(1):    # a thin product: threads only wait for each other
+        with blas_threads(1, when_busy=True):    # a wide product: threads only on idle cores
             H = (left @ right.view(float)).view(complex).reshape(p, m, s.size)
     # jw can only meet an eigenvalue on the imaginary axis
     on_axis = lam[lam.real == 0]
@@ -695,7 +695,7 @@ def _modal_simulation(mf, B, C, D, h, U, x0):
     Y = np.empty((C.shape[0], nsteps))
     Z = np.empty((nr + 2 * nc, min(_BLOCK, nsteps)))  # [z_r; Re z_c; Im z_c]
     XU = np.empty((n + m, Z.shape[1]))
-    with blas_threads(1):   # small products: threads only wait for each other
+    with blas_threads(1, when_busy=True):   # wide products: threads only on idle cores
         _modal_blocks(nsteps, U, Gr, Gc, filters_r, filters_c, zi_r, zi_c, Z, XU, Pz, X, Y,
                       copied, source, computed, CDc)
     return X, Y
