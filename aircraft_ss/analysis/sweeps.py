@@ -663,7 +663,7 @@ def sweep(model, params: Mapping[str, object], modes: bool = False, damping_meth
     timings = {}
     t0 = time.perf_counter()
     with blas_threads(1):   # thin (N, links) products: BLAS threads only wait for each other
-        a = assemble(desc, design.values)
+        a = assemble(desc, design.values, damping=bool(method))
     t1 = time.perf_counter()
     timings["assemble"] = t1 - t0
     w2, S = solve_variants(design, a, vectors=bool(modes or track or method), beams=bool(desc.beams))

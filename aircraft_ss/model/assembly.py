@@ -27,6 +27,7 @@ class Assembly:
         Mass (kg, kg*m^2), damping (N*s/m ...) and stiffness (N/m ...) matrices.
     K_r, C_r : ndarray, shape (N, n, n_ground)
         Generalised force per metre and per m/s of each ground input.
+        ``C`` and ``C_r`` are None when assembled with ``damping=False``.
     B_u : ndarray, shape (N, n, n_act)
         Generalised force per newton of each actuator.
     U : ndarray, shape (N, n_links, n)
@@ -163,7 +164,7 @@ def _add_beams(desc: Description, values: np.ndarray, col, M: np.ndarray, K: np.
             M[:, ix[:, None], ix[None, :]] += element_mass(values[:, col[beam.mass_per_length[e]]], L)
 
 
-def assemble(desc: Description, values: np.ndarray | None = None) -> Assembly:
+def assemble(desc: Description, values: np.ndarray | None = None, *, damping: bool = True) -> Assembly:
     """Assemble the matrices of one description for N parameter sets.
 
     Parameters
@@ -173,6 +174,9 @@ def assemble(desc: Description, values: np.ndarray | None = None) -> Assembly:
     values : ndarray, shape (N, n_parameters), optional
         SI parameter values, columns in the order of ``desc.parameters``;
         default: the description's own values (N = 1).
+    damping : bool, optional
+        Also assemble ``C`` and ``C_r`` (default True); False leaves them
+        None (a sweep of undamped frequencies does not need them).
 
     Returns
     -------
@@ -190,8 +194,9 @@ def assemble(desc: Description, values: np.ndarray | None = None) -> Assembly:
     so that ``M x'' + C x' + K x = K_r r + C_r r' + B_u f``.
 
     When N > 1 and no length differs between the rows, the deflection
-    vectors are shared and each matrix is one ``(N, L) @ (L, n*n)`` product
-    (``U``, ``P`` and ``B_u`` are then read-only broadcast views). That
+    vectors are shared and each matrix is one ``(N, L) @ (L, n(n+1)/2)``
+    product over its upper triangle, mirrored (so bitwise symmetric; ``U``,
+    ``P`` and ``B_u`` are then read-only broadcast views). That
     product sums the links in another order than the single-model route, so
     an entry that cancels exactly there (the pitch-roll coupling of a
     left-right symmetric aircraft) is left at rounding level, about 1e-16 of
@@ -234,27 +239,34 @@ def assemble(desc: Description, values: np.ndarray | None = None) -> Assembly:
         U1, G, P1 = geometry(desc, values[:1])
         U0 = U1[0]
         L = U0.shape[0]
-        outer = (U0[:, :, None] * U0[:, None, :]).reshape(L, n * n)
+        iu, ju = np.triu_indices(n)
+        mirror = np.empty((n, n), dtype=np.intp)   # each entry's column of the upper triangle
+        mirror[iu, ju] = mirror[ju, iu] = np.arange(iu.size)
+        outer = U0[:, iu] * U0[:, ju]               # (L, n(n+1)/2)
         ground = (U0[:, :, None] * G[:, None, :]).reshape(L, -1)
-        K = (k @ outer).reshape(N, n, n)
-        C = (c @ outer).reshape(N, n, n)
+        K = np.take(k @ outer, mirror.ravel(), axis=1).reshape(N, n, n)
+        C = np.take(c @ outer, mirror.ravel(), axis=1).reshape(N, n, n) if damping else None
         K_r = (k @ ground).reshape(N, n, G.shape[1])
-        C_r = (c @ ground).reshape(N, n, G.shape[1])
+        C_r = (c @ ground).reshape(N, n, G.shape[1]) if damping else None
+        mirrored = True
         U = np.broadcast_to(U0, (N,) + U0.shape)
         P = np.broadcast_to(P1[0], (N,) + P1.shape[1:])
         B_u = np.broadcast_to(U0[act].T, (N, n, len(act)))
     else:
         U, G, P = geometry(desc, values)
         K = np.einsum("nl,nli,nlj->nij", k, U, U)
-        C = np.einsum("nl,nli,nlj->nij", c, U, U)
+        C = np.einsum("nl,nli,nlj->nij", c, U, U) if damping else None
         K_r = np.einsum("nl,nli,lj->nij", k, U, G)
-        C_r = np.einsum("nl,nli,lj->nij", c, U, G)
+        C_r = np.einsum("nl,nli,lj->nij", c, U, G) if damping else None
+        mirrored = False
         B_u = np.ascontiguousarray(U[:, act, :].transpose(0, 2, 1))
     if desc.beams:
         _add_beams(desc, values, col, M, K)
+        mirrored = False
     # Summing k (u_i u_j) and k (u_j u_i) rounds differently, so the sums above
     # may differ from their transposes in the last bit; (A + A^T) / 2 is
     # bitwise symmetric (floating addition commutes; halving is exact).
-    K = _symmetric(K)
-    C = _symmetric(C)
+    if not mirrored:
+        K = _symmetric(K)
+        C = None if C is None else _symmetric(C)
     return Assembly(M, C, K, K_r, C_r, B_u, U, G, P, k, c)
