@@ -150,7 +150,7 @@ def response_cases(quick):
     out = []
     plants = (("22", paper_model().to_statespace(), "paper plant"),
               ("92", flexible_model().to_statespace(), "flexible plant"))
-    nf = (200, 40) if quick else (10_000, 10_000)
+    nf = (1000, 40) if quick else (10_000, 10_000)
     duration = 2.0 if quick else 100.0
     for (size, sys_, label), n_freq in zip(plants, nf):
         w = 2 * np.pi * np.geomspace(0.01, 100.0, n_freq)
@@ -195,12 +195,14 @@ def response_cases(quick):
     flex = flexible_model()
     n = flex.n
     A = np.block([[np.zeros((n, n)), np.eye(n)], [-np.linalg.solve(flex.M, flex.K), np.zeros((n, n))]])
-    undamped = control.ss(A, np.zeros((2 * n, 1)), np.zeros((1, 2 * n)), 0)   # x'' = -M^-1 K x
+
+    def undamped():   # x'' = -M^-1 K x, a new system each time (python-control caches its poles)
+        return control.ss(A, np.zeros((2 * n, 1)), np.zeros((1, 2 * n)), 0)
     out.append(Case(
         "modes92", f"undamped modes, {n} DOF (flexible model), names included", "`Model.modes`",
         "`control.damp` of the undamped plant",
         lambda: np.sort(flex.modes().frequencies_hz),
-        lambda: np.sort(control.damp(undamped, doprint=False)[0])[::2] / (2 * np.pi),
+        lambda: np.sort(control.damp(undamped(), doprint=False)[0])[::2] / (2 * np.pi),
         lambda a, b: float(np.max(np.abs(a - b) / b)), "relative (frequencies)"))
     return out
 
