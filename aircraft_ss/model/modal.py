@@ -7,6 +7,8 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg
 
+from ..algorithms.blasthreads import blas_threads
+
 __all__ = ["ModalResult", "modal_analysis"]
 
 
@@ -242,7 +244,8 @@ def modal_analysis(M, K, dofs, labels=None) -> ModalResult:
     n = len(dofs)
     if M.shape != (n, n) or K.shape != (n, n):
         raise ValueError(f"M and K must be {n}x{n} for {n} DOFs, got {M.shape} and {K.shape}")
-    w2, S = scipy.linalg.eigh(K, M)
+    with blas_threads(1):     # a small problem: BLAS threads only wait for each other
+        w2, S = scipy.linalg.eigh(K, M)
     if w2[0] <= 0:
         raise ValueError(f"K is not positive definite (smallest eigenvalue {w2[0]:.3g})")
     energy = S * (M @ S)
