@@ -8,6 +8,8 @@ The floor above ``_checks``/``exceptions``; it imports nothing else of the packa
 from .._deprecation import lazy_module
 
 _EXPORTS = {
+    'blas_threads': '.blasthreads',
+    'machine_busy': '.blasthreads',
     'batched_eigh': '.eigen',
     'mac_matrix': '.eigen',
     'track_modes': '.eigen',

@@ -9,6 +9,9 @@ _EXPORTS = {
     'frequencies_without': '.errata',
     'errata_table': '.errata',
     'errata_markdown': '.errata',
+    'Explorer': '.explorer',
+    'default_symbols': '.explorer',
+    'explore': '.explorer',
     'write_report': '.report',
     'ReportError': '.report',
     'MANIFEST': '.report',
@@ -20,9 +23,6 @@ _EXPORTS = {
     'write_profile_csv': '.runway',
     'add_runway_parser': '.runway',
     'cmd_runway': '.runway',
-    'Explorer': '.explorer',
-    'default_symbols': '.explorer',
-    'explore': '.explorer',
 }
 
 __all__ = list(_EXPORTS)
