@@ -23,6 +23,8 @@ _EXPORTS = {
     'etd_matrices': '.integrators',
     'check_inputs': '.integrators',
     'check_finite': '.integrators',
+    'resolve_method': '.integrators',
+    'METHODS': '.integrators',
     'monte_carlo': '.montecarlo',
     'MonteCarloResult': '.montecarlo',
     'GroundPlant': '.plant',

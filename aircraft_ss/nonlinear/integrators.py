@@ -10,7 +10,7 @@ if TYPE_CHECKING:
     from .plant import GroundPlant
 
 __all__ = ['integrate', 'rk4', 'rate_function', 'remainder_function', 'etd_matrices',
-           'check_inputs', 'check_finite']
+           'check_inputs', 'check_finite', 'resolve_method', 'METHODS']
 
 
 def rate_function(plant: GroundPlant, R, RD, lift=None, U=None):
