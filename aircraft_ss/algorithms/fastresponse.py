@@ -31,6 +31,7 @@ import scipy.signal
 
 from .._checks import frequencies, time_grid
 from .blasthreads import blas_threads
+from .expint import foh_step
 
 __all__ = [
     "COND_MAX",
@@ -39,7 +40,6 @@ __all__ = [
     "SPREAD",
     "ModalForm",
     "eigenvector_condition",
-    "foh_step",
     "modal_frequency_response",
     "modal_forced_response",
     "eigenvalue_spread",
@@ -102,10 +102,6 @@ SPREAD_MAX = AGREEMENT / (SPREAD * float(np.finfo(float).eps))
 
 
 
-# |lam h| below which phi_1, phi_2 are evaluated from their Taylor series
-# (the direct formula for phi_2 loses about 2 eps / |lam h| relative).
-_SERIES_RADIUS = 0.5
-_SERIES_TERMS = 18          # 0.5**18 / 20! < 1e-23: far below eps
 
 # Samples per block of the modal time recursion (intermediates in cache).
 _BLOCK = 8192
@@ -558,70 +554,6 @@ def modal_frequency_response(sys, omega, *, method="auto", cond_max=COND_MAX,
 # ---------------------------------------------------------------------------
 # time response
 # ---------------------------------------------------------------------------
-
-def _phi12(x):
-    """phi_1(x) = (e^x - 1)/x and phi_2(x) = (e^x - 1 - x)/x^2, complex x.
-
-    Taylor series ``phi_k(x) = sum_j x^j / (j + k)!`` for ``|x| < 0.5``
-    (includes the limit ``x = 0``: 1 and 1/2), closed forms with ``expm1``
-    elsewhere; relative error a few eps everywhere.
-    """
-    x = np.asarray(x, dtype=complex)
-    p1 = np.empty_like(x)
-    p2 = np.empty_like(x)
-    small = np.abs(x) < _SERIES_RADIUS
-    xl = x[~small]
-    em1 = np.expm1(xl)
-    p1[~small] = em1 / xl
-    p2[~small] = (em1 - xl) / xl**2
-    xs = x[small]
-    s1 = np.zeros_like(xs)
-    s2 = np.zeros_like(xs)
-    for j in range(_SERIES_TERMS, -1, -1):
-        s1 = s1 * xs + 1.0 / math.factorial(j + 1)
-        s2 = s2 * xs + 1.0 / math.factorial(j + 2)
-    p1[small] = s1
-    p2[small] = s2
-    return p1, p2
-
-
-def foh_step(lam, h):
-    r"""Exact first-order-hold step of first-order modes ``z' = lam z + v``.
-
-    With ``v`` linear between samples ``h`` apart,
-    ``z[k+1] = a z[k] + beta0 v[k] + beta1 v[k+1]`` exactly.
-
-    Parameters
-    ----------
-    lam : complex or array_like of complex
-        Eigenvalues of the modes (1/s).
-    h : float
-        Time step (s).
-
-    Returns
-    -------
-    a, beta0, beta1 : ndarray of complex
-        ``a = e^{lam h}`` (dimensionless), ``beta0 = h (phi_1 - phi_2)`` and
-        ``beta1 = h phi_2`` (s), each of the shape of ``lam``.
-
-    Notes
-    -----
-    The functions :math:`\varphi_1(x) = (e^x - 1)/x` and
-    :math:`\varphi_2(x) = (e^x - 1 - x)/x^2` at :math:`x = \lambda h`, from
-    their Taylor series for :math:`|x| < 0.5` (the closed forms lose about
-    :math:`2\epsilon/|x|` there, and are 0/0 at :math:`x = 0`), so the step
-    is accurate to a few eps for every ``lam`` including 0.
-
-    Examples
-    --------
-    >>> a, b0, b1 = foh_step(0.0, 0.1)         # an integrator: z += h (v0 + v1) / 2
-    >>> complex(a).real, complex(b0).real, complex(b1).real
-    (1.0, 0.05, 0.05)
-    """
-    x = np.asarray(lam, dtype=complex) * h
-    phi1, phi2 = _phi12(x)
-    return np.exp(x), h * (phi1 - phi2), h * phi2
-
 
 def _check_real_array(name, value):
     arr = np.asarray(value)

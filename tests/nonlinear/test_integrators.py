@@ -115,7 +115,7 @@ def test_batched_runs_are_the_single_runs(plant):
 
 def test_refusals(plant):
     y0 = np.zeros((1, 2 * plant.model.n))
-    with pytest.raises(ValueError, match=r"R must have shape \(2N \+ 1, B, n_ground\)"):
+    with pytest.raises(ValueError, match=r"R must have shape \(2N \+ 1, 1, 3\) \(half steps, runs, ground inputs"):
         integrate(plant, y0, 1e-3, np.zeros((4, 1, 3)))
     with pytest.raises(ValueError, match="engine must be"):
         integrate(plant, y0, 1e-3, np.zeros((5, 1, 3)), engine="fortran")
