@@ -119,7 +119,8 @@ def generalized_plant(model, performance=None, *, speed: float = 10.0,
                       roughness_class: float | str = "C", pade_order: int = 10,
                       sensors: str | Sequence[str] = "realistic", acc_noise: float = 1e-3,
                       rate_noise: float = 1e-4, stroke_noise: float = 1e-5,
-                      name: str = "P", occupant: str | None = None) -> GeneralizedPlant:
+                      name: str = "P", occupant: str | None = None, actuator=None,
+                      rolloff=None, delay: float = 0.0, delay_order: int = 2) -> GeneralizedPlant:
     r"""The generalized plant of the active gear: runway and sensor noise to weighted outputs.
 
     Parameters
@@ -153,6 +154,21 @@ def generalized_plant(model, performance=None, *, speed: float = 10.0,
     occupant : str, optional
         Whose seat and head ``"seat"`` and ``"head"`` mean
         (:attr:`Model.topology`); default the first declared.
+    actuator : aircraft_ss.active.implementation.Actuator, optional
+        The actuator between each command and its gear force (bandwidth,
+        force and rate limits as weights); default none (the command is the
+        force).
+    rolloff : aircraft_ss.active.implementation.Rolloff, optional
+        A weight rising with frequency on each command (the control
+        sensitivity must roll off above its corner); default none.
+    delay : float, optional
+        Computation delay of the controller (s), >= 0, by a Pade approximant
+        of order ``delay_order`` on each command; default 0. For a controller
+        run at ``fs`` with one sample of delay, ``1.5 / fs`` (the sample and
+        the zero-order hold's half sample).
+    delay_order : int, optional
+        Order of that Pade approximant, 1-6; default 2. See
+        :func:`aircraft_ss.active.implementation.with_implementation`.
 
     Returns
     -------
@@ -329,8 +345,13 @@ def generalized_plant(model, performance=None, *, speed: float = 10.0,
               "pade_order": int(pade_order), "acc_noise": noise["acc"],
               "rate_noise": noise["rate"], "stroke_noise": noise["stroke"],
               "shaping_pole": a, "runway_intensity": q}
-    return GeneralizedPlant(system, tuple(w_names), tuple(plant.controls), tuple(z_names),
-                            tuple(plant.sensors), plant, params)
+    G = GeneralizedPlant(system, tuple(w_names), tuple(plant.controls), tuple(z_names),
+                         tuple(plant.sensors), plant, params)
+    if actuator is not None or rolloff is not None or delay:
+        from .implementation import with_implementation
+
+        G = with_implementation(G, actuator, rolloff, delay, delay_order)
+    return G
 
 
 # ---------------------------------------------------------------------------
