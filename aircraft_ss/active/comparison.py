@@ -58,6 +58,10 @@ def _simulate(design: ActiveDesign, run: Run) -> control.TimeResponseData:
     U = np.zeros((cl.ninputs, run.time.size))
     for k, g in enumerate(run.ground_inputs):
         U[cl.input_labels.index(g)] = run.inputs[k]
+    if design.dt:                     # sampled design: the runway at its sample times
+        from .sampled import sampled_response
+
+        return sampled_response(cl, run.time, U)
     return modal_forced_response(cl, run.time, U)
 
 
@@ -479,7 +483,10 @@ def compare(model: Model, designs, runs: Sequence[Run] | None = None, *,
     r.m.s. values are :math:`\sqrt{\frac{1}{N}\sum y_k^2}` about the static
     equilibrium; closed loops are simulated with
     :func:`aircraft_ss.algorithms.fastresponse.modal_forced_response` (first-order
-    hold on the runway inputs).
+    hold on the runway inputs); a sampled-data design
+    (:func:`aircraft_ss.active.sampled.discretize`) at its own sample times,
+    the runway interpolated to them and held over each sample
+    (:func:`aircraft_ss.active.sampled.sampled_response`).
 
     Examples
     --------
@@ -524,7 +531,7 @@ def compare(model: Model, designs, runs: Sequence[Run] | None = None, *,
         out[key] = d
     plant = active_plant(model)
     designs = {"passive": passive_design(plant), **out}
-    omega_max = max(fastest_mode(d.closed_loop.A) for d in designs.values())
+    omega_max = max(fastest_mode(d.closed_loop.A) for d in designs.values() if not d.dt)
     if runs is None:
         # 2 ms, or the power-of-two fraction of it that gives the fastest closed-loop
         # mode at least 10 steps per period (python-control users rerun with finer runs)

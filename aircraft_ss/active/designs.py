@@ -124,13 +124,81 @@ class ActiveDesign:
     estimator_gain: np.ndarray | None = None
     parameters: dict = field(default_factory=dict)
 
+    @property
+    def dt(self):
+        """Sample time of a sampled-data design (s), None for a continuous one.
+
+        Returns
+        -------
+        float or None
+            ``closed_loop.dt`` when the controller is discrete (the plant then
+            discretised exactly, zero-order hold), else None.
+        """
+        return self.closed_loop.dt if self.closed_loop.isdtime(strict=True) else None
+
+    def discretize(self, fs: float, method: str = "zoh", delay: int = 1, name: str | None = None):
+        """This design's controller run at a sample rate, around the plant discretised exactly.
+
+        See :func:`aircraft_ss.active.sampled.discretize` (the same arguments).
+
+        Parameters
+        ----------
+        fs : float
+            Sample rate (Hz), > 0.
+        method : {"zoh", "tustin"}, optional
+            How the controller is discretised; default ``"zoh"``.
+        delay : int, optional
+            Computation delay in samples, >= 0; default 1.
+        name : str, optional
+            Name of the sampled design; default ``"<name>_<fs>Hz"``.
+
+        Returns
+        -------
+        ActiveDesign
+            A sampled-data design (``dt = 1/fs``).
+
+        Examples
+        --------
+        >>> from aircraft_ss import paper_model
+        >>> d = skyhook_design(paper_model()).discretize(1000.0)
+        >>> d.dt, d.stable, d.name
+        (0.001, True, 'skyhook_1000Hz')
+        """
+        from .sampled import discretize
+
+        return discretize(self, fs, method=method, delay=delay, name=name)
+
+    def feedback_form(self):
+        """The plant and ``-K`` for python-control's ``control.feedback`` (negative feedback).
+
+        See :func:`aircraft_ss.active.conventions.feedback_form`.
+
+        Returns
+        -------
+        P, K_fb : control.StateSpace
+            ``control.feedback(P, K_fb)`` is this design's loop (forces in N,
+            sensors SI).
+
+        Examples
+        --------
+        >>> import control, numpy as np
+        >>> from aircraft_ss import paper_model
+        >>> P, K_fb = lqr_design(paper_model()).feedback_form()
+        >>> bool(np.all(control.feedback(P, K_fb).poles().real < 0))
+        True
+        """
+        from .active.conventions import feedback_form
+
+        return feedback_form(self)
+
     def poles(self) -> np.ndarray:
-        """Closed-loop poles (rad/s), sorted by magnitude.
+        """Closed-loop poles (rad/s; z-plane for a sampled design), sorted by magnitude.
 
         Returns
         -------
         ndarray of complex, shape (n_states,)
-            Eigenvalues of ``closed_loop.A`` (rad/s), plant and controller
+            Eigenvalues of ``closed_loop.A`` (rad/s; dimensionless z-plane
+            poles for a sampled-data design, ``dt`` set), plant and controller
             states together, in ascending order of ``|p|`` (ties keep their
             order); complex poles appear in conjugate pairs.
 
@@ -151,12 +219,16 @@ class ActiveDesign:
         Returns
         -------
         bool
-            ``all(poles().real < 0)``: asymptotic stability of the closed loop.
+            ``all(poles().real < 0)`` (``all(abs(poles()) < 1)`` for a sampled
+            design): asymptotic stability of the closed loop.
         """
-        return bool(np.all(self.poles().real < 0))
+        return _stable(self.poles(), self.dt)
 
     def __str__(self) -> str:
         p = self.poles()
+        if self.dt:                               # s-plane equivalents of the z-plane poles
+            p = np.log(p.astype(complex) + 1e-300) / self.dt
+            p = p[np.argsort(np.abs(p), kind="stable")]
         mag = np.abs(p)
         zeta = -p.real / np.where(mag > 0, mag, 1.0)
         params = ", ".join(f"{k}={v}" if isinstance(v, bool) else f"{k}={v:g}"
@@ -171,24 +243,64 @@ class ActiveDesign:
                 + (f"\n  {params}" if params else ""))
 
 
+def _stable(poles, dt) -> bool:
+    """All poles in the left half-plane (continuous) or inside the unit circle (``dt``)."""
+    return bool(np.all(np.abs(poles) < 1)) if dt else bool(np.all(poles.real < 0))
+
+
+def _zoh(sys: control.StateSpace, dt: float) -> control.StateSpace:
+    """``sys`` discretised exactly for inputs held over each sample (names kept)."""
+    d = control.c2d(control.ss(sys.A, sys.B, sys.C, sys.D), dt, "zoh")
+    return control.ss(d.A, d.B, d.C, d.D, dt, states=sys.state_labels, inputs=sys.input_labels,
+                      outputs=sys.output_labels, name=sys.name)
+
+
 def _close_loop(plant: ActivePlant, controller: control.StateSpace, sysplant=None):
-    """Interconnect plant and controller; inputs r_*, outputs plant outputs + u_*."""
+    """Interconnect plant and controller; inputs r_*, outputs plant outputs + u_*.
+
+    A discrete controller meets the plant discretised exactly (zero-order hold)."""
     sysplant = plant.system if sysplant is None else sysplant
+    if controller.isdtime(strict=True) and not sysplant.isdtime(strict=True):
+        sysplant = _zoh(sysplant, controller.dt)
     outputs = list(plant.system.output_labels) + list(plant.controls)
     return _feedback(sysplant, controller, inputs=list(plant.disturbances), outputs=outputs,
                      name=f"{controller.name}_closed_loop")
 
 
+def _check_names(plant: ActivePlant, controller, sysplant) -> None:
+    """A clear error for a controller whose signals are not the plant's (names lost)."""
+    if not isinstance(controller, control.StateSpace):
+        raise TypeError(f"controller: expected a control.StateSpace, got {type(controller).__name__}")
+    outs = (plant.system if sysplant is None else sysplant).output_labels
+    bad_in = [y for y in controller.input_labels if y not in outs]
+    bad_out = [u for u in controller.output_labels if u not in plant.controls]
+    if bad_in or bad_out:
+        listing = ", ".join(map(repr, (bad_in + bad_out)[:4])) + (" ..." if len(bad_in + bad_out) > 4 else "")
+        raise ValueError(
+            f"controller: signal(s) {listing} are not the plant's (its inputs must be plant "
+            f"outputs such as {', '.join(plant.sensors[:3])}, its outputs the actuators "
+            f"{', '.join(plant.controls)}); a controller from control.balred, minreal or a "
+            "rebuilt state space has lost its names: put them back with "
+            "aircraft_ss.active.with_names(controller, original_controller)")
+
+
 def _finish(name, kind, plant, controller, gain, argument, allow_unstable,
             estimator_gain=None, parameters=None, sysplant=None) -> ActiveDesign:
+    _check_names(plant, controller, sysplant)
     cl = _close_loop(plant, controller, sysplant)
     design = ActiveDesign(name, kind, plant, controller, cl, np.asarray(gain, dtype=float),
                           estimator_gain, dict(parameters or {}))
     p = design.poles()
-    if not np.all(p.real < 0):
-        bad = p[p.real >= 0]
-        msg = (f"{argument}: the closed loop of {kind} design {name!r} is unstable; "
-               f"poles with Re >= 0: {', '.join(f'{z.real:.4g}{z.imag:+.4g}j' for z in bad[:6])} rad/s")
+    if not _stable(p, design.dt):
+        if design.dt:
+            bad = p[np.abs(p) >= 1]
+            where = f"poles with |z| >= 1 at dt = {design.dt:g} s: " + ", ".join(
+                f"{z.real:.4g}{z.imag:+.4g}j" for z in bad[:6])
+        else:
+            bad = p[p.real >= 0]
+            where = "poles with Re >= 0: " + ", ".join(
+                f"{z.real:.4g}{z.imag:+.4g}j" for z in bad[:6]) + " rad/s"
+        msg = f"{argument}: the closed loop of {kind} design {name!r} is unstable; {where}"
         if not allow_unstable:
             raise UnstableDesignError(msg)
         warnings.warn(msg, UnstableDesignWarning, stacklevel=3)

@@ -187,7 +187,16 @@ def closed_loop_run(plant: GroundPlant, design, profile, speed, duration, dt=1e-
     ModelError
         If the design's actuators are not the model's.
     ValueError
-        For a step too coarse for the closed loop.
+        For a step too coarse for the closed loop, or a sampled design whose
+        sample time is not a whole number of steps.
+
+    Notes
+    -----
+    A sampled-data design (:func:`aircraft_ss.active.sampled.discretize`,
+    ``design.dt`` set) runs as a hybrid loop whatever ``method``: the
+    nonlinear plant and the actuator lag by the classical RK4 at the step
+    ``dt``, the controller updated at its own sample times from the sensors
+    sampled there, its command held in between (zero-order hold).
     """
     model = plant.model
     if tuple(design.plant.controls) != tuple(model.actuators):
@@ -195,6 +204,8 @@ def closed_loop_run(plant: GroundPlant, design, profile, speed, duration, dt=1e-
                          f"{model.actuators}")
     V = positive("speed", speed, "m/s")
     T = positive("duration", duration, "s")
+    if design.dt:
+        return _closed_loop_sampled(plant, design, profile, V, T, dt, limits)
     if method in ("etdrk4", "waveform"):
         return _closed_loop_etd(plant, design, profile, V, T, dt, limits, method)
     if method != "rk4":
@@ -247,6 +258,68 @@ def closed_loop_run(plant: GroundPlant, design, profile, speed, duration, dt=1e-
     Cmd[N] = Cmd[N - 1]
     run = ground_runs(plant, f"taxi at {V:g} m/s, design {design.name}", th[::2], Y[:, None],
                 R[::2, None], RDtrue[::2, None], None, U=Uout[:, None])[0]
+    return ClosedLoopRun(design.name, run, Uout.T, Cmd.T, limits)
+
+
+def _closed_loop_sampled(plant: GroundPlant, design, profile, V, T, dt, limits):
+    """:func:`closed_loop_run` of a sampled controller: RK4 on the plant, the command held."""
+    model = plant.model
+    dt = plant.check_step(dt)
+    Tc = float(design.dt)
+    steps = Tc / dt
+    if abs(steps - round(steps)) > 1e-9 * steps or round(steps) < 1:
+        raise ValueError(f"dt = {dt:g} s: the controller's sample time {Tc:g} s must be a whole "
+                         f"number of steps; use dt = {Tc:g} s or a fraction of it")
+    steps = int(round(steps))
+    lam = 1.0 / limits.lag
+    if dt * lam > RK4_LIMIT:
+        raise ValueError(f"dt = {dt:g} s is too coarse for the actuator lag {limits.lag:g} s; "
+                         f"use dt <= {RK4_LIMIT / lam:.3g} s")
+    n, na = model.n, len(model.actuators)
+    N = max(int(math.ceil(T / dt - 1e-9)), 1)
+    th = np.arange(2 * N + 1) * dt / 2
+    R, RDtrue = runway_inputs(plant, profile, V * th, V)
+    RD = (R[2::2] - R[:-2:2]) / dt
+    Ck, Dk, Pa, _ = _sensor_maps(design, plant)
+    ctrl = design.controller
+    Ac, Bc, Cc, Dc = (np.asarray(m, dtype=float) for m in (ctrl.A, ctrl.B, ctrl.C, ctrl.D))
+    F = plant.F
+    Fmax, tau = limits.force, limits.lag
+
+    def deriv(X, W, u, cmd, i, k):
+        r, rd = R[i], RD[k]
+        Vt = W + F @ r
+        xdd, _ = plant.accelerations(np.r_[X, Vt], r, rd, u)
+        return Vt, xdd - F @ rd, (np.clip(cmd, -Fmax, Fmax) - u) / tau
+
+    X, W = np.zeros(n), np.zeros(n)
+    xc, u = np.zeros(Ac.shape[0]), np.zeros(na)
+    Y = np.zeros((N + 1, 2 * n))
+    Uout = np.zeros((N + 1, na))
+    Cmd = np.zeros((N + 1, na))
+    cmd = np.zeros(na)
+    h2, h6 = dt / 2, dt / 6
+    for k in range(N):
+        i = 2 * k
+        if k % steps == 0:                         # a controller sample: read, update, hold
+            r, rd = R[i], RD[k]
+            xdd, _ = plant.accelerations(np.r_[X, W + F @ r], r, rd, u)
+            y = Ck @ np.r_[X, W] + Dk @ np.r_[r, u] + Pa @ xdd
+            cmd = Cc @ xc + Dc @ y if Cc.size else Dc @ y
+            xc = Ac @ xc + Bc @ y if Ac.size else xc
+        Cmd[k] = cmd
+        v1, a1, u1 = deriv(X, W, u, cmd, i, k)
+        v2, a2, u2 = deriv(X + h2 * v1, W + h2 * a1, u + h2 * u1, cmd, i + 1, k)
+        v3, a3, u3 = deriv(X + h2 * v2, W + h2 * a2, u + h2 * u2, cmd, i + 1, k)
+        v4, a4, u4 = deriv(X + dt * v3, W + dt * a3, u + dt * u3, cmd, i + 2, k)
+        X = X + h6 * (v1 + 2 * (v2 + v3) + v4)
+        W = W + h6 * (a1 + 2 * (a2 + a3) + a4)
+        u = u + h6 * (u1 + 2 * (u2 + u3) + u4)
+        Y[k + 1] = np.r_[X, W + F @ R[i + 2]]
+        Uout[k + 1] = u
+    Cmd[N] = Cmd[N - 1]
+    run = ground_runs(plant, f"taxi at {V:g} m/s, design {design.name} at {1 / Tc:g} Hz", th[::2],
+                      Y[:, None], R[::2, None], RDtrue[::2, None], None, U=Uout[:, None])[0]
     return ClosedLoopRun(design.name, run, Uout.T, Cmd.T, limits)
 
 
@@ -455,6 +528,14 @@ def compare_nonlinear(plant: GroundPlant, designs, profile, speed, duration, dt=
         return evaluate(t, a, settle=settle).a_w
 
     def linear(design):
+        if design.dt:
+            from ..active.sampled import sampled_response
+
+            U = np.zeros((design.closed_loop.ninputs, t.size))
+            for k, g in enumerate(model.ground_inputs):
+                U[design.closed_loop.input_labels.index(g)] = R[:, k]
+            resp = sampled_response(design.closed_loop, t, U)
+            return a_w(resp.time, resp.outputs[list(resp.output_labels).index(seat)])
         resp = modal_forced_response(design.closed_loop, t, R.T)
         return a_w(t, resp.outputs[list(resp.output_labels).index(seat)])
 
