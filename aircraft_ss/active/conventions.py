@@ -15,6 +15,9 @@ and, for these designs, gives an unstable loop. So:
 - :func:`feedback_form`: the plant and controller pair for python-control,
   ``P`` (the plant from the controller's outputs to its inputs) and
   ``K_fb = -K``, so that ``control.feedback(P, K_fb)`` is the design's loop;
+- :func:`loop_margins`: the disk, classical and sensitivity margins of a
+  design's loop at the plant input or output
+  (:mod:`aircraft_ss.algorithms.margins`), sign handled;
 - :func:`with_names`: the signal and system names of a controller put back on
   a reduced, ``minreal``'d or otherwise rebuilt one, by the original's input
   and output order (python-control's ``balred``/``minreal`` drop them), so
@@ -28,7 +31,7 @@ import numpy as np
 
 from ..designs import ActiveDesign, _with_state_outputs
 
-__all__ = ["SIGN_CONVENTION", "feedback_form", "with_names"]
+__all__ = ["SIGN_CONVENTION", "feedback_form", "with_names", "loop_margins"]
 
 #: The sign convention of the package's controllers, in words.
 SIGN_CONVENTION = ("u = K y: a controller's output is the actuator force (N, positive extending "
@@ -141,3 +144,46 @@ def with_names(controller, like, name: str | None = None) -> control.StateSpace:
     return control.ss(controller.A, controller.B, controller.C, controller.D, controller.dt,
                       inputs=ref.input_labels, outputs=ref.output_labels, states=states,
                       name=name or ref.name)
+
+
+def loop_margins(design, at: str = "input", skew: float = 0.0, omega=None):
+    """Disk margins, classical margins and sensitivities of a design's loop.
+
+    Parameters
+    ----------
+    design : ActiveDesign or a robust design carrying one
+        Continuous or sampled.
+    at : {"input", "output"}, optional
+        Break the loop at the plant input (the actuator forces, default) or
+        at its output (the sensors the controller reads).
+    skew : float, optional
+        Disk skew in [-1, 1] (-); default 0 (symmetric disk).
+    omega : array_like, optional
+        Frequency grid (rad/s); default around the loop's poles (to the
+        Nyquist frequency for a sampled design).
+
+    Returns
+    -------
+    disk : aircraft_ss.algorithms.margins.DiskMargins
+        Loop-at-a-time and multiloop disk margins.
+    classical : aircraft_ss.algorithms.margins.ClassicalMargins
+        Gain and phase margins with the loop broken at each signal.
+    sensitivity : aircraft_ss.algorithms.margins.SensitivityResult
+        Singular values of S and T.
+
+    Examples
+    --------
+    >>> from aircraft_ss import paper_model
+    >>> from aircraft_ss.active import skyhook_design
+    >>> disk, classical, sens = loop_margins(skyhook_design(paper_model()))
+    >>> disk.channels, bool(disk.multiloop_alpha > 0)
+    (('u_n', 'u_l', 'u_r'), True)
+    """
+    from ..algorithms.margins import classical_margins, disk_margins, loop_transfer, sensitivity_sigma
+
+    P, K_fb = feedback_form(design)
+    L = loop_transfer(P, K_fb, at=at, feedback=-1)
+    where = f"plant {at}"
+    return (disk_margins(L, skew, omega, location=where),
+            classical_margins(L, omega=omega, location=where),
+            sensitivity_sigma(L, omega, location=where))
