@@ -385,6 +385,8 @@ def _closed_loops(model, a, controller, seat, n_ground):
     """Batched closed loops runway -> seat: (Acl, Bcl, Ccl, Dcl)."""
     ys = list(controller.input_labels)
     A, B, C, D = _rows(model, a, ys + [seat])
+    if controller.isdtime(strict=True):            # the plants discretised exactly (ZOH)
+        A, B = _zoh_batched(A, B, controller.dt)
     Cy, Dy, Cz, Dz = C[:, :-1], D[:, :-1], C[:, -1:], D[:, -1:]
     Br, Bu = B[..., :n_ground], B[..., n_ground:]
     Dyr, Dyu, Dzr, Dzu = Dy[..., :n_ground], Dy[..., n_ground:], Dz[..., :n_ground], Dz[..., n_ground:]
@@ -403,13 +405,26 @@ def _closed_loops(model, a, controller, seat, n_ground):
     return Acl, Bcl, Ccl, Dcl
 
 
-def _seat_aw(Acl, Bcl, Ccl, Dcl, f, delays, gt, w2, chunk: int = 8):
+def _zoh_batched(A, B, dt):
+    """Zero-order-hold discretisation of a batch: ``expm([[A, B], [0, 0]] dt)``."""
+    import scipy.linalg
+
+    N, n, m = B.shape
+    M = np.zeros((N, n + m, n + m))
+    M[:, :n, :n], M[:, :n, n:] = A * dt, B * dt
+    E = scipy.linalg.expm(M)
+    return E[:, :n, :n], E[:, :n, n:]
+
+
+def _seat_aw(Acl, Bcl, Ccl, Dcl, f, delays, gt, w2, chunk: int = 8, dt=None):
     """Seat a_w (m/s^2) of each closed loop: sqrt(int |W|^2 |sum_i H_i e^{-jw tau_i}|^2 G_t df).
 
     The responses from each loop's eigendecomposition, batched over the loops;
     a loop whose eigenvectors are ill-conditioned is solved frequency by frequency."""
     s = 2j * np.pi * f
     phase = np.exp(-s[:, None] * delays[None, :])            # (F, ng): one track, delayed
+    if dt:                                                   # a sampled loop: z = e^{j w dt}
+        s = np.exp(s * dt)
     N, ns = Acl.shape[0], Acl.shape[1]
     out = np.empty(N)
     for start in range(0, N, chunk):
@@ -630,12 +645,14 @@ def _study(box, designs, points, kind, roughness_class, speed, n_freq, occupant)
         s0 = time.perf_counter()
         Acl, Bcl, Ccl, Dcl = _closed_loops(model, a, d.controller, seat, ng)
         lam = np.linalg.eigvals(Acl)
-        mr = lam.real.max(axis=1)
+        dt = d.controller.dt if d.controller.isdtime(strict=True) else None
+        # largest real part of the (s-plane equivalent, ln|z| / dt) closed-loop poles, 1/s
+        mr = (np.log(np.abs(lam)).max(axis=1) / dt) if dt else lam.real.max(axis=1)
         s1 = time.perf_counter()
         aw = np.full(mr.size, np.nan)
         ok = mr < 0
         if ok.any():
-            aw[ok] = _seat_aw(Acl[ok], Bcl[ok], Ccl[ok], Dcl[ok], f, delays, gt, w2)
+            aw[ok] = _seat_aw(Acl[ok], Bcl[ok], Ccl[ok], Dcl[ok], f, delays, gt, w2, dt=dt)
         tp += s1 - s0
         ta += time.perf_counter() - s1
         out.append((mr, aw))
@@ -696,7 +713,11 @@ def robustness_study(design, box: ParameterBox, *, levels: int | None = 3, sampl
     -------
     RobustnessResult
         Point 0 is the nominal model, then the vertices, the grid, the
-        samples; ``worst`` indexes the worst point.
+        samples; ``worst`` indexes the worst point. For a sampled design
+        (:func:`aircraft_ss.active.sampled.discretize`) each plant is
+        discretised exactly (zero-order hold, one batched matrix
+        exponential), ``max_real_pole`` is ``ln|z| / dt`` of the largest
+        pole and the responses are taken at ``z = exp(j 2 pi f dt)``.
 
     Raises
     ------

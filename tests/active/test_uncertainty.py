@@ -169,3 +169,23 @@ def test_result_table_and_plot(studies):
     assert rows[1]["a_w"] >= rows[0]["a_w"]
     assert isinstance(r.plot(), control.ControlPlot)
     assert "vertices" in str(r)
+
+
+def test_sampled_design_over_the_box(designs, box, studies):
+    from aircraft_ss.active.sampled import discretize
+
+    d = discretize(designs["lqr"], 1000.0)
+    r = robustness_study(d, box, levels=None)
+    cont = studies["lqr"]
+    n = len(r.kind)
+    # a 1 kHz loop is close to the continuous one at every vertex
+    np.testing.assert_allclose(r.a_w, cont.a_w[:n], rtol=0.02)
+    w = r.worst
+    m = box.model_at(r.points[w])
+    from aircraft_ss.designs import _with_state_outputs
+
+    plant = active_plant(m)
+    direct_d = closed_loop_design("check", "lqr", plant, d.controller, d.gain,
+                                  sysplant=_with_state_outputs(plant))
+    z = np.abs(direct_d.poles()).max()
+    assert r.max_real_pole[w] == pytest.approx(math.log(z) / 1e-3, rel=1e-6)
