@@ -29,7 +29,7 @@ from __future__ import annotations
 import control
 import numpy as np
 
-from ..designs import ActiveDesign, _with_state_outputs
+from .sampled import _active_design
 
 __all__ = ["SIGN_CONVENTION", "feedback_form", "with_names", "loop_margins"]
 
@@ -69,14 +69,11 @@ def feedback_form(design) -> tuple[control.StateSpace, control.StateSpace]:
     >>> bool(np.all(loop.poles().real < 0)), float(K_fb.D[0, 0])
     (True, 100000.0)
     """
-    inner = getattr(design, "design", None)
-    d = inner if isinstance(inner, ActiveDesign) else design
-    if not isinstance(d, ActiveDesign):
+    d = _active_design(design)
+    if d is None:
         raise TypeError(f"design: expected an ActiveDesign, got {type(design).__name__}")
     K = d.controller
-    sysplant = d.plant.system
-    if any(y not in sysplant.output_labels for y in K.input_labels):
-        sysplant = _with_state_outputs(d.plant)
+    sysplant = d.measured_plant()
     P = sysplant[list(K.input_labels), list(K.output_labels)]
     P = control.ss(P.A, P.B, P.C, P.D, states=sysplant.state_labels, inputs=K.output_labels,
                    outputs=K.input_labels, name="plant")
@@ -129,8 +126,8 @@ def with_names(controller, like, name: str | None = None) -> control.StateSpace:
     >>> fixed.input_labels[0], closed_loop_design("lqg_r", "lqg", lqg.plant, fixed, lqg.gain).stable
     ('acc_nose_gear_mount', True)
     """
-    ref = like.controller if isinstance(like, ActiveDesign) else getattr(
-        getattr(like, "design", None), "controller", like)
+    d = _active_design(like)
+    ref = d.controller if d is not None else like
     if isinstance(controller, control.TransferFunction):
         controller = control.ss(controller)
     if not isinstance(controller, control.StateSpace):
@@ -166,7 +163,7 @@ def loop_margins(design, at: str = "input", skew: float = 0.0, omega=None):
     -------
     disk : aircraft_ss.algorithms.margins.DiskMargins
         Loop-at-a-time and multiloop disk margins.
-    classical : aircraft_ss.algorithms.margins.ClassicalMargins
+    classical : aircraft_ss.algorithms.loopatpoint.ClassicalMargins
         Gain and phase margins with the loop broken at each signal.
     sensitivity : aircraft_ss.algorithms.margins.SensitivityResult
         Singular values of S and T.
@@ -179,7 +176,8 @@ def loop_margins(design, at: str = "input", skew: float = 0.0, omega=None):
     >>> disk.channels, bool(disk.multiloop_alpha > 0)
     (('u_n', 'u_l', 'u_r'), True)
     """
-    from ..algorithms.margins import classical_margins, disk_margins, loop_transfer, sensitivity_sigma
+    from ..algorithms.loopatpoint import classical_margins
+    from ..algorithms.margins import disk_margins, loop_transfer, sensitivity_sigma
 
     P, K_fb = feedback_form(design)
     L = loop_transfer(P, K_fb, at=at, feedback=-1)

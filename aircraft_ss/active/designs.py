@@ -168,6 +168,55 @@ class ActiveDesign:
 
         return discretize(self, fs, method=method, delay=delay, name=name)
 
+    def measured_plant(self) -> control.StateSpace:
+        """The plant the controller is closed around: ``plant.system``, with state outputs if read.
+
+        Returns
+        -------
+        control.StateSpace
+            The continuous plant (SI); with the outputs ``"state_<state>"``
+            (the plant states) when the controller reads them (a full-state LQR).
+        """
+        if all(y in self.plant.system.output_labels for y in self.controller.input_labels):
+            return self.plant.system
+        return _with_state_outputs(self.plant)
+
+    def with_controller(self, name: str, controller: control.StateSpace, *, parameters=None,
+                        argument: str = "controller", allow_unstable: bool = False):
+        """The same design with another controller (a reduced, sampled or renamed one).
+
+        Parameters
+        ----------
+        name : str
+            Name of the new design (an identifier).
+        controller : control.StateSpace
+            Continuous or discrete; its signals named as this controller's.
+        parameters : dict, optional
+            Added to this design's parameters.
+        argument : str, optional
+            What an unstable loop is blamed on, in the message.
+        allow_unstable : bool, optional
+            Warn instead of raising for an unstable loop.
+
+        Returns
+        -------
+        ActiveDesign
+            Same kind, plant, gain and estimator gain; the loop closed anew
+            (:func:`closed_loop_design`).
+
+        Examples
+        --------
+        >>> from aircraft_ss import paper_model
+        >>> d = skyhook_design(paper_model())
+        >>> d.with_controller("sky_again", d.controller).stable
+        True
+        """
+        return closed_loop_design(name, self.kind, self.plant, controller, self.gain,
+                                  argument=argument, allow_unstable=allow_unstable,
+                                  estimator_gain=self.estimator_gain,
+                                  parameters=dict(self.parameters, **(parameters or {})),
+                                  sysplant=self.measured_plant())
+
     def feedback_form(self):
         """The plant and ``-K`` for python-control's ``control.feedback`` (negative feedback).
 
@@ -187,7 +236,7 @@ class ActiveDesign:
         >>> bool(np.all(control.feedback(P, K_fb).poles().real < 0))
         True
         """
-        from .active.conventions import feedback_form
+        from .conventions import feedback_form
 
         return feedback_form(self)
 

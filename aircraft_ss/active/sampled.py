@@ -25,11 +25,14 @@ All quantities are SI; sample rates in Hz, sample times in s.
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
 
 import control
 import numpy as np
 
-from .designs import ActiveDesign, _with_state_outputs, closed_loop_design
+if TYPE_CHECKING:
+    from .designs import ActiveDesign
+
 
 __all__ = ["discretize", "delay_line", "sampled_response"]
 
@@ -144,9 +147,8 @@ def discretize(design, fs: float, method: str = "zoh", delay: int = 1,
     >>> d.dt, d.stable, d.controller.nstates
     (0.001, True, 3)
     """
-    inner = getattr(design, "design", None)
-    d = inner if isinstance(inner, ActiveDesign) else design
-    if not isinstance(d, ActiveDesign):
+    d = _active_design(design)
+    if d is None:
         raise TypeError(f"design: expected an ActiveDesign (or a robust design carrying one), "
                         f"got {type(design).__name__}")
     if d.dt:
@@ -168,12 +170,17 @@ def discretize(design, fs: float, method: str = "zoh", delay: int = 1,
         Kd = control.ss(np.zeros((0, 0)), np.zeros((0, K.ninputs)), np.zeros((K.noutputs, 0)),
                         np.asarray(K.D), dt, inputs=K.input_labels, outputs=K.output_labels)
     Kd = _series_named(Kd, delay_line(K.output_labels, int(delay), dt), name)
-    sysplant = (_with_state_outputs(d.plant)
-                if any(y not in d.plant.system.output_labels for y in K.input_labels) else None)
-    params = dict(d.parameters, fs=fs, method=method, delay=int(delay), continuous=d.name)
-    return closed_loop_design(name, d.kind, d.plant, Kd, d.gain, argument="fs",
-                              allow_unstable=allow_unstable, estimator_gain=d.estimator_gain,
-                              parameters=params, sysplant=sysplant)
+    params = dict(fs=fs, method=method, delay=int(delay), continuous=d.name)
+    return d.with_controller(name, Kd, parameters=params, argument="fs",
+                             allow_unstable=allow_unstable)
+
+
+def _active_design(design):
+    """The ActiveDesign of a design or of a robust design carrying one (duck-typed), else None."""
+    for d in (getattr(design, "design", None), design):
+        if all(hasattr(d, a) for a in ("controller", "closed_loop", "plant", "with_controller")):
+            return d
+    return None
 
 
 def _series_named(K: control.StateSpace, D: control.StateSpace, name: str) -> control.StateSpace:

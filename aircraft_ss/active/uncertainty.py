@@ -36,14 +36,14 @@ import numpy as np
 import scipy.optimize
 
 from .._checks import check_speed, text_table
-from ..activeplant import role_outputs
-from ..assembly import assemble
-from ..comfort import weighting
-from ..description import ModelError
-from ..excitation import runway_geometry
-from ..runway import iso8608_level, iso8608_psd
-from ..statespace import floor_outputs
-from ..sweeps import sweep_design
+from ..analysis.sweeps import sweep_design
+from ..comfort.weightings import weighting
+from ..exceptions import ModelError
+from ..excitation.inputs import runway_geometry
+from ..excitation.profiles import iso8608_level, iso8608_psd
+from ..model.assembly import assemble
+from ..model.naming import floor_outputs
+from .plant import role_outputs
 
 __all__ = [
     "UncertainParameter",
@@ -326,7 +326,7 @@ def _rows(model, a, names):
     ``<dof>_dot``, ``<dof>_ddot``, ``stroke_*``, ``tyre_*``, floor,
     ``acc_<point>``, ``vel_<point>``, ``state_<state>``); strokes and tyres are
     matched to their link on the nominal row."""
-    from ..statespace import output_groups
+    from ..model.statespace import output_groups
 
     n, N = model.n, a.M.shape[0]
     F, A21, A22, B2 = _first_order(a)
@@ -858,7 +858,7 @@ def robust_lqr(model, box: ParameterBox, *, tune=("seat", "stroke"), roughness_c
     >>> d.kind, d.stable
     ('lqr', True)
     """
-    from ..designs import DEFAULT_WEIGHTS, lqr_design
+    from .designs import DEFAULT_WEIGHTS, lqr_design
 
     unknown = [k for k in tune if k not in DEFAULT_WEIGHTS]
     if unknown or not tune:

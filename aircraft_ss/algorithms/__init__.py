@@ -8,6 +8,15 @@ The floor above ``_checks``/``exceptions``; it imports nothing else of the packa
 from .._deprecation import lazy_module
 
 _EXPORTS = {
+    'DiskMargins': '.margins',
+    'SensitivityResult': '.margins',
+    'loop_transfer': '.margins',
+    'disk_margins': '.margins',
+    'disk_gain_phase': '.margins',
+    'sensitivity_sigma': '.margins',
+    'ClassicalMargins': '.loopatpoint',
+    'loop_at_a_point': '.loopatpoint',
+    'classical_margins': '.loopatpoint',
     'batched_eigh': '.eigen',
     'mac_matrix': '.eigen',
     'track_modes': '.eigen',

@@ -23,11 +23,11 @@ from aircraft_ss.active.uncertainty import (
     robust_lqr,
     robustness_study,
 )
-from aircraft_ss.comfort import weighting
-from aircraft_ss.description import ModelError
-from aircraft_ss.excitation import delayed_runway_response, runway_geometry
-from aircraft_ss.runway import iso8608_psd
-from aircraft_ss.signals import subsystem
+from aircraft_ss.algorithms.signals import subsystem
+from aircraft_ss.comfort.weightings import weighting
+from aircraft_ss.exceptions import ModelError
+from aircraft_ss.excitation.inputs import delayed_runway_response, runway_geometry
+from aircraft_ss.excitation.profiles import iso8608_psd
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "docs" / "examples"
 
@@ -58,7 +58,7 @@ def studies(designs, box):
 def direct(design, model, speed=10.0, cls="C"):
     """The design's controller closed around the plant of ``model``, its poles and seat a_w,
     by the package's closed loop and the exact-delay runway response (another code path)."""
-    from aircraft_ss.designs import _with_state_outputs
+    from aircraft_ss.active.designs import _with_state_outputs
 
     plant = active_plant(model, design.plant.sensors)
     sysplant = _with_state_outputs(plant) if design.kind == "lqr" else None
@@ -182,7 +182,7 @@ def test_sampled_design_over_the_box(designs, box, studies):
     np.testing.assert_allclose(r.a_w, cont.a_w[:n], rtol=0.02)
     w = r.worst
     m = box.model_at(r.points[w])
-    from aircraft_ss.designs import _with_state_outputs
+    from aircraft_ss.active.designs import _with_state_outputs
 
     plant = active_plant(m)
     direct_d = closed_loop_design("check", "lqr", plant, d.controller, d.gain,

@@ -6,11 +6,10 @@ import control
 import numpy as np
 import pytest
 
+from aircraft_ss.algorithms.loopatpoint import classical_margins, loop_at_a_point
 from aircraft_ss.algorithms.margins import (
-    classical_margins,
     disk_gain_phase,
     disk_margins,
-    loop_at_a_point,
     loop_transfer,
     sensitivity_sigma,
 )
