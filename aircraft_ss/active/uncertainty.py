@@ -659,10 +659,12 @@ def _study(box, designs, points, kind, roughness_class, speed, n_freq, occupant)
     return out, {"assemble": t1 - t0, "poles": tp, "a_w": ta}
 
 
-def _zero_controller(model, names):
+def _zero_controller(model, names, dt=0):
+    """The zero controller (the passive aircraft) on the same sensors and time base."""
     m = len(model.actuators)
     return control.ss(np.zeros((0, 0)), np.zeros((0, len(names))), np.zeros((m, 0)),
-                      np.zeros((m, len(names))), inputs=list(names), outputs=list(model.actuators))
+                      np.zeros((m, len(names))), dt if dt else 0,
+                      inputs=list(names), outputs=list(model.actuators))
 
 
 def _points(box, levels, samples, seed):
@@ -766,9 +768,8 @@ def robustness_study(design, box: ParameterBox, *, levels: int | None = 3, sampl
                                or levels < 2):
         raise ValueError(f"levels: must be None or an integer >= 2, got {levels!r}")
     points, kind = _points(box, levels, samples, seed)
-    passive = type("Passive", (), {"controller": _zero_controller(box.model, ["floor_ddot"] if
-                                                                    "floor_ddot" in d.controller.input_labels
-                                                                    else d.controller.input_labels)})
+    passive = type("Passive", (), {"controller": _zero_controller(box.model, d.controller.input_labels,
+                                                                    d.controller.dt)})
     (res, base), timings = _study(box, [d, passive], points, kind, roughness_class.strip().upper(),
                                   speed, int(n_freq), occupant)
     mr, aw = res
