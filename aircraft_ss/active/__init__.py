@@ -46,6 +46,7 @@ _EXPORTS = {
     'lqg_design': '.designs',
     'Actuator': '.implementation',
     'Rolloff': '.implementation',
+    'Load': '.implementation',
     'with_implementation': '.implementation',
     'ActivePlant': '.plant',
     'ModalTable': '.plant',

@@ -24,7 +24,7 @@ from .._checks import number, positive
 from ..algorithms.synthesis import GeneralizedPlant, balance
 from ..excitation.inputs import pade_delay
 
-__all__ = ["Actuator", "Rolloff", "with_implementation"]
+__all__ = ["Actuator", "Rolloff", "Load", "with_implementation"]
 
 
 @dataclass(frozen=True)
@@ -157,7 +157,68 @@ class Rolloff:
         return np.array([[-p]]), np.array([[1.0]]), np.array([[k * (wc - p)]]), np.array([[k]])
 
 
-def with_implementation(G: GeneralizedPlant, actuator, rolloff, delay, delay_order) -> GeneralizedPlant:
+@dataclass(frozen=True)
+class Load:
+    r"""A slowly varying force at each gear: ``d = force * w_l / (s + w_l) * w``, ``w`` unit noise.
+
+    A payload or fuel change, a slope, a gust: a force on the struts that
+    varies slowly. In the design model it makes the controller keep the
+    struts' static stiffness. Without it the weights leave the static
+    stiffness free (a white-noise runway has no static part) and the H2 and
+    H-infinity controllers nearly cancel it: a loop whose disk margin at the
+    actuators vanishes near 0 Hz and that depends on the static strut
+    stiffness being the linear model's.
+
+    Parameters
+    ----------
+    force : float
+        Size of the load (N), > 0 (the gain of the low-pass on unit-intensity
+        white noise / unit-energy signals); default 5 kN.
+    corner_hz : float
+        Corner of the low-pass (Hz), > 0; default 0.1 Hz (below the ride
+        band, 0.5-80 Hz, and below the fuselage modes).
+
+    Notes
+    -----
+    The defaults are a tuning, not a standard: with :class:`Actuator`,
+    :class:`Rolloff` and a 1.5 ms delay they raise the multiloop disk margin
+    at the plant input of the default H-infinity design at 1 kHz from 0.03
+    (at 2e-4 Hz) to about 0.4 (now near 220 Hz), its seat ``a_w`` on the
+    class C runway from 1.12 to 1.10 m/s^2 (``benchmarks/study_buildable.py``).
+
+    Examples
+    --------
+    >>> A, B, C, D = Load(force=1e3, corner_hz=1.0).system()
+    >>> round(float((D - C @ np.linalg.solve(A, B))[0, 0]), 6)      # static gain, N
+    1000.0
+    """
+
+    force: float = 5e3
+    corner_hz: float = 0.1
+
+    def __post_init__(self):
+        positive("Load.force", self.force, "N")
+        positive("Load.corner_hz", self.corner_hz, "Hz")
+
+    def system(self):
+        """The load filter as (A, B, C, D) from unit noise to force (N).
+
+        Returns
+        -------
+        tuple of ndarray
+            First-order low-pass (A in 1/s).
+
+        Examples
+        --------
+        >>> float(Load().system()[0][0, 0]) < 0
+        True
+        """
+        wl = 2 * math.pi * self.corner_hz
+        return np.array([[-wl]]), np.array([[wl * self.force]]), np.array([[1.0]]), np.zeros((1, 1))
+
+
+def with_implementation(G: GeneralizedPlant, actuator, rolloff, delay, delay_order,
+                        load=None) -> GeneralizedPlant:
     """A generalized plant with each command through a delay and an actuator, and roll-off outputs.
 
     Parameters
@@ -173,6 +234,9 @@ def with_implementation(G: GeneralizedPlant, actuator, rolloff, delay, delay_ord
         Computation delay (s), >= 0, by a Pade approximant.
     delay_order : int
         Order of that approximant, 1-6.
+    load : Load, optional
+        A slowly varying force at each gear, added to the delivered force
+        (extra disturbance inputs ``"d_<u>"``, states ``"load_<u>"``).
 
     Returns
     -------
@@ -194,6 +258,8 @@ def with_implementation(G: GeneralizedPlant, actuator, rolloff, delay, delay_ord
     """
     if actuator is not None and not isinstance(actuator, Actuator):
         raise TypeError(f"actuator: expected an Actuator, got {type(actuator).__name__}")
+    if load is not None and not isinstance(load, Load):
+        raise TypeError(f"load: expected a Load, got {type(load).__name__}")
     if rolloff is not None and not isinstance(rolloff, Rolloff):
         raise TypeError(f"rolloff: expected a Rolloff, got {type(rolloff).__name__}")
     delay = number("delay", delay, "s")
@@ -260,9 +326,27 @@ def with_implementation(G: GeneralizedPlant, actuator, rolloff, delay, delay_ord
     D11n = np.vstack([D11, np.zeros((nz - D11.shape[0], D11.shape[1]))])
     s = G.system
     states = list(s.state_labels) + qnames + [f"{u}_roll" for u in G.controls][:nw_]
+    dnames = []
+    D21n = D21
+    if load is not None:                            # d_u adds to each delivered force
+        al, bl, cl, _ = load.system()
+        nt = Anew.shape[0]
+        Anew = np.block([[Anew, np.zeros((nt, nu))], [np.zeros((nu, nt)), al[0, 0] * np.eye(nu)]])
+        Anew[:n, nt:] = B2 * cl[0, 0]
+        B1n = np.block([[B1n, np.zeros((nt, nu))], [np.zeros((nu, B1n.shape[1])), bl[0, 0] * np.eye(nu)]])
+        B2n = np.vstack([B2n, np.zeros((nu, nu))])
+        force_rows = [i for i, z in enumerate(zc) if z.startswith("z_") and z[2:] in G.controls]
+        Dz_old = D12.copy()
+        Dz_old[force_rows] = 0.0                    # the force weights count the actuator's force only
+        C1n = np.hstack([C1n, np.vstack([Dz_old, np.zeros((nz - Dz_old.shape[0], nu))]) * cl[0, 0]])
+        C2n = np.hstack([C2n, D22 * cl[0, 0]])
+        D11n = np.hstack([D11n, np.zeros((nz, nu))])
+        D21n = np.hstack([D21, np.zeros((D21.shape[0], nu))])
+        states += [f"load_{u}" for u in G.controls]
+        dnames = [f"d_{u}" for u in G.controls]
     system = control.ss(Anew, np.hstack([B1n, B2n]), np.vstack([C1n, C2n]),
-                        np.block([[D11n, D12n], [D21, D22n]]), states=states,
-                        inputs=list(G.disturbances) + list(G.controls),
+                        np.block([[D11n, D12n], [D21n, D22n]]), states=states,
+                        inputs=list(G.disturbances) + dnames + list(G.controls),
                         outputs=zc + rnames + list(G.measurements), name=s.name)
     params = dict(G.parameters, delay=delay, delay_order=int(delay_order))
     if actuator is not None:
@@ -271,5 +355,7 @@ def with_implementation(G: GeneralizedPlant, actuator, rolloff, delay, delay_ord
     if rolloff is not None:
         params.update(rolloff_corner_hz=rolloff.corner_hz, rolloff_ratio=rolloff.ratio,
                       rolloff_reference=rolloff.reference)
-    return GeneralizedPlant(system, G.disturbances, G.controls, tuple(zc + rnames),
-                            G.measurements, G.plant, params)
+    if load is not None:
+        params.update(load_force=load.force, load_corner_hz=load.corner_hz)
+    return GeneralizedPlant(system, tuple(G.disturbances) + tuple(dnames), G.controls,
+                            tuple(zc + rnames), G.measurements, G.plant, params)

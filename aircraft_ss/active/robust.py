@@ -120,7 +120,8 @@ def generalized_plant(model, performance=None, *, speed: float = 10.0,
                       sensors: str | Sequence[str] = "realistic", acc_noise: float = 1e-3,
                       rate_noise: float = 1e-4, stroke_noise: float = 1e-5,
                       name: str = "P", occupant: str | None = None, actuator=None,
-                      rolloff=None, delay: float = 0.0, delay_order: int = 2) -> GeneralizedPlant:
+                      rolloff=None, delay: float = 0.0, delay_order: int = 2,
+                      load=None) -> GeneralizedPlant:
     r"""The generalized plant of the active gear: runway and sensor noise to weighted outputs.
 
     Parameters
@@ -169,6 +170,9 @@ def generalized_plant(model, performance=None, *, speed: float = 10.0,
     delay_order : int, optional
         Order of that Pade approximant, 1-6; default 2. See
         :func:`aircraft_ss.active.implementation.with_implementation`.
+    load : aircraft_ss.active.implementation.Load, optional
+        A slowly varying force at each gear (extra disturbances ``"d_<u>"``),
+        which makes the design keep the struts' static stiffness; default none.
 
     Returns
     -------
@@ -347,10 +351,10 @@ def generalized_plant(model, performance=None, *, speed: float = 10.0,
               "shaping_pole": a, "runway_intensity": q}
     G = GeneralizedPlant(system, tuple(w_names), tuple(plant.controls), tuple(z_names),
                          tuple(plant.sensors), plant, params)
-    if actuator is not None or rolloff is not None or delay:
+    if actuator is not None or rolloff is not None or delay or load is not None:
         from .implementation import with_implementation
 
-        G = with_implementation(G, actuator, rolloff, delay, delay_order)
+        G = with_implementation(G, actuator, rolloff, delay, delay_order, load)
     return G
 
 

@@ -77,3 +77,20 @@ def test_bad_options(model):
         generalized_plant(model, delay=-1e-3)
     with pytest.raises(TypeError, match="Actuator"):
         generalized_plant(model, actuator=0.01)
+
+
+def test_load_enters_with_the_delivered_force(model):
+    from aircraft_ss.active.implementation import Load
+
+    G0 = generalized_plant(model)
+    G = generalized_plant(model, actuator=Actuator(), load=Load(force=2e3, corner_hz=0.5))
+    assert G.disturbances[-3:] == ("d_u_n", "d_u_l", "d_u_r")
+    w = 2 * np.pi * np.array([0.05, 0.5, 3.0])
+    low = 2e3 * (2 * np.pi * 0.5) / (1j * w + 2 * np.pi * 0.5)
+    for out in ("stroke_n", "z_seat", "acc_nose_gear_mount"):
+        np.testing.assert_allclose(response(G, out, "d_u_n", w), low * response(G0, out, "u_n", w),
+                                   rtol=1e-8)
+    # the force weights count the actuator's force, not the load
+    assert np.abs(response(G, "z_u_n", "d_u_n", w)).max() == 0.0
+    with pytest.raises(TypeError, match="Load"):
+        generalized_plant(model, load=5e3)
