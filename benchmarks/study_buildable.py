@@ -5,6 +5,7 @@ default design (skyhook, LQR, LQG, and H2 and H-infinity on the generalized
 plant with the actuator, the roll-off weight and a 1.5 ms computation delay)
 it prints
 
+(and H2 and H-infinity again with the slowly varying load, ``Load()``)
 - the seat a_w (ISO 2631-1 Wk) on the ISO 8608 class C runway at 10 m/s, 30 s,
   continuous and run at 1 kHz with one sample of delay (the plant discretised
   exactly), and the largest |z| of the sampled loop;
@@ -34,7 +35,7 @@ from aircraft_ss.active import (
     skyhook_design,
 )
 from aircraft_ss.active.conventions import loop_margins
-from aircraft_ss.active.implementation import Actuator, Rolloff
+from aircraft_ss.active.implementation import Actuator, Load, Rolloff
 from aircraft_ss.active.robust import generalized_plant, h2_design, hinf_design
 from aircraft_ss.active.sampled import discretize
 from aircraft_ss.active.uncertainty import parameter_box, robustness_study
@@ -48,8 +49,10 @@ def main():
     t0 = time.perf_counter()
     model = paper_model()
     P = generalized_plant(model, actuator=Actuator(), rolloff=Rolloff(), delay=1.5e-3)
+    PL = generalized_plant(model, actuator=Actuator(), rolloff=Rolloff(), delay=1.5e-3, load=Load())
     cont = [skyhook_design(model), lqr_design(model), lqg_design(model),
-            h2_design(P).design, hinf_design(P).design]
+            h2_design(P).design, hinf_design(P).design,
+            h2_design(PL, name="h2_load").design, hinf_design(PL, name="hinf_load").design]
     samp = [discretize(d, 1000.0, delay=1) for d in cont]
     runs = [rough_run(model, "C", speed=10.0, duration=30.0, dt=1e-3)]
     cmp = compare(model, cont + samp, runs)
