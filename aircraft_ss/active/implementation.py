@@ -122,9 +122,9 @@ class Rolloff:
     The defaults are a tuning, not a standard: with :class:`Actuator` and a
     1.5 ms computation delay they keep the H2 and H-infinity designs of
     :func:`~aircraft_ss.active.robust.generalized_plant`'s defaults stable when run at 1 kHz with one
-    sample of delay (a 15 Hz corner, or a 300 kN reference, does not), at
-    the cost of some 3 % of their seat ``a_w`` on the class C runway
-    (``notebooks/08_controller_workflow``).
+    sample of delay (with a 15 Hz corner, or a 300 kN reference, the
+    H-infinity design is not), at the cost of 3 % (H-infinity) and 5 % (H2)
+    of their seat ``a_w`` on the class C runway (``benchmarks/study_buildable.py``).
     """
 
     corner_hz: float = 10.0
