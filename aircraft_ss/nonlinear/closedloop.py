@@ -16,6 +16,7 @@ passive nonlinear aircraft and beside the linear closed loop's prediction.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
