@@ -35,3 +35,257 @@ def no_slycot(monkeypatch):
     monkeypatch.setitem(sys.modules, "slycot", None)
     monkeypatch.setattr(control.exception, "slycot_installed", False)
     yield
+
+
+# -- models that are not the paper's, written from docs/model-format.md --------------------
+
+#: A rigid turboprop with its own names: bounce "heave", pitch "attitude", roll "bank", a
+#: three-body pilot, tyres on the inputs "g_nose", "g_port", "g_starboard" and a gear actuator
+#: in every strut. No role tables: occupants and gears are inferred.
+TURBOPROP_TOML = """
+[model]
+name = "turboprop"
+title = "Rigid turboprop, renamed bodies, three-body pilot"
+
+[fuselage]
+bounce = "heave"
+pitch = "attitude"
+roll = "bank"
+
+[bodies.nw]
+mass = "60 kg"
+[bodies.pw]
+mass = "110 kg"
+[bodies.sw]
+mass = "110 kg"
+[bodies.heave]
+mass = "8500 kg"
+[bodies.attitude]
+inertia = "6.0e4 kg*m^2"
+[bodies.bank]
+inertia = "2.5e4 kg*m^2"
+[bodies.cushion]
+mass = "12 kg"
+[bodies.hips]
+mass = "38 kg"
+[bodies.skull]
+mass = "20 kg"
+
+[points.nose_leg]
+forward = "5.2 m"
+[points.port_leg]
+aft = "0.9 m"
+left = "2.1 m"
+[points.starboard_leg]
+aft = "0.9 m"
+right = "2.1 m"
+[points.cockpit]
+forward = "4.5 m"
+
+[links.nose_tyre]
+top = "nw"
+bottom = "ground:g_nose"
+k = "7e5 N/m"
+c = "1.5e3 N*s/m"
+[links.port_tyre]
+top = "pw"
+bottom = "ground:g_port"
+k = "1.1e6 N/m"
+c = "2.5e3 N*s/m"
+[links.starboard_tyre]
+top = "sw"
+bottom = "ground:g_starboard"
+k = "1.1e6 N/m"
+c = "2.5e3 N*s/m"
+[links.nose_leg_strut]
+top = "nose_leg"
+bottom = "nw"
+k = "1.6e5 N/m"
+c = "2.0e4 N*s/m"
+actuator = "f_nose"
+[links.port_leg_strut]
+top = "port_leg"
+bottom = "pw"
+k = "2.4e5 N/m"
+c = "4.0e4 N*s/m"
+actuator = "f_port"
+[links.starboard_leg_strut]
+top = "starboard_leg"
+bottom = "sw"
+k = "2.4e5 N/m"
+c = "4.0e4 N*s/m"
+actuator = "f_starboard"
+[links.seat_spring]
+top = "cushion"
+bottom = "cockpit"
+k = "4e4 N/m"
+c = "1e3 N*s/m"
+[links.cushion_hips]
+top = "hips"
+bottom = "cushion"
+k = "6e4 N/m"
+c = "2e3 N*s/m"
+[links.spine]
+top = "skull"
+bottom = "hips"
+k = "1.2e5 N/m"
+c = "1.5e3 N*s/m"
+"""
+
+#: A beam fuselage of 8 nodes ("v_i", "rot_i"), a roll DOF, the nose strut attached to the
+#: beam node v_2 itself (no point), main struts on points with lateral offsets, a pilot of
+#: three bodies and two passengers of two bodies (declared).
+BEAM_CABIN_TOML = """
+[model]
+name = "beamcabin"
+title = "Eight-node beam fuselage, a pilot and two passengers"
+
+[fuselage]
+beam = "body"
+roll = "rollangle"
+
+[beams.body]
+aft = ["-8 m", "-5 m", "-2 m", "0 m", "1 m", "3 m", "6 m", "10 m"]
+EI = "6e7 N*m^2"
+mass_per_length = "120 kg/m"
+node_masses = ["0 kg", "0 kg", "300 kg", "2600 kg", "2400 kg", "400 kg", "0 kg", "0 kg"]
+dof_names = ["v", "rot"]
+
+[bodies.nose_wheel]
+mass = "70 kg"
+[bodies.left_wheel]
+mass = "120 kg"
+[bodies.right_wheel]
+mass = "120 kg"
+[bodies.rollangle]
+inertia = "2.2e4 kg*m^2"
+[bodies.p_seat]
+mass = "14 kg"
+[bodies.p_torso]
+mass = "45 kg"
+[bodies.p_head]
+mass = "5 kg"
+[bodies.a_seat]
+mass = "10 kg"
+[bodies.a_body]
+mass = "60 kg"
+[bodies.b_seat]
+mass = "10 kg"
+[bodies.b_body]
+mass = "60 kg"
+
+[points.left_leg]
+aft = "1 m"
+left = "1.8 m"
+[points.right_leg]
+aft = "1 m"
+right = "1.8 m"
+[points.flight_deck]
+forward = "6.5 m"
+[points.row_3_mount]
+aft = "2 m"
+left = "0.6 m"
+[points.row_9_mount]
+aft = "7.5 m"
+right = "0.6 m"
+
+[links.nose_tyre]
+top = "nose_wheel"
+bottom = "ground:rn"
+k = "8e5 N/m"
+c = "1.5e3 N*s/m"
+[links.left_tyre]
+top = "left_wheel"
+bottom = "ground:rl"
+k = "1.2e6 N/m"
+c = "2.5e3 N*s/m"
+[links.right_tyre]
+top = "right_wheel"
+bottom = "ground:rr"
+k = "1.2e6 N/m"
+c = "2.5e3 N*s/m"
+[links.nose_strut]
+top = "v_2"
+bottom = "nose_wheel"
+k = "2.0e5 N/m"
+c = "2.5e4 N*s/m"
+actuator = "u_nose"
+[links.left_strut]
+top = "left_leg"
+bottom = "left_wheel"
+k = "3.0e5 N/m"
+c = "4.5e4 N*s/m"
+actuator = "u_left"
+[links.right_strut]
+top = "right_leg"
+bottom = "right_wheel"
+k = "3.0e5 N/m"
+c = "4.5e4 N*s/m"
+actuator = "u_right"
+[links.p_mount]
+top = "p_seat"
+bottom = "flight_deck"
+k = "4e4 N/m"
+c = "1e3 N*s/m"
+[links.p_cushion]
+top = "p_torso"
+bottom = "p_seat"
+k = "6e4 N/m"
+c = "2e3 N*s/m"
+[links.p_neck]
+top = "p_head"
+bottom = "p_torso"
+k = "1.5e5 N/m"
+c = "3e2 N*s/m"
+[links.a_mount]
+top = "a_seat"
+bottom = "row_3_mount"
+k = "5e4 N/m"
+c = "1e3 N*s/m"
+[links.a_cushion]
+top = "a_body"
+bottom = "a_seat"
+k = "7e4 N/m"
+c = "2e3 N*s/m"
+[links.b_mount]
+top = "b_seat"
+bottom = "row_9_mount"
+k = "5e4 N/m"
+c = "1e3 N*s/m"
+[links.b_cushion]
+top = "b_body"
+bottom = "b_seat"
+k = "7e4 N/m"
+c = "2e3 N*s/m"
+
+[occupants.pilot]
+bodies = ["p_seat", "p_torso", "p_head"]
+point = "flight_deck"
+[occupants.row3]
+bodies = ["a_seat", "a_body"]
+point = "row_3_mount"
+[occupants.row9]
+bodies = ["b_seat", "b_body"]
+point = "row_9_mount"
+"""
+
+
+def model_from_toml(text, name, variant="full"):
+    """A model of a TOML description string (see docs/model-format.md)."""
+    from aircraft_ss.model.core import Model
+    from aircraft_ss.model.reader import parse_description
+    from aircraft_ss.model.variants import make_variant
+
+    return Model(make_variant(parse_description(text, f"<{name}>"), variant), variant)
+
+
+@pytest.fixture(scope="session")
+def turboprop():
+    """The rigid turboprop of :data:`TURBOPROP_TOML` (renamed bodies, inferred roles)."""
+    return model_from_toml(TURBOPROP_TOML, "turboprop")
+
+
+@pytest.fixture(scope="session")
+def beam_cabin():
+    """The beam-fuselage model of :data:`BEAM_CABIN_TOML` (a gear on a beam node, three occupants)."""
+    return model_from_toml(BEAM_CABIN_TOML, "beamcabin")

@@ -68,7 +68,8 @@ class RunwayGeometry:
     inputs : tuple of str
         The model's runway inputs (``"r_n", "r_l", "r_r"``).
     points : tuple of str
-        Fuselage point each tyre hangs from.
+        Fuselage point each tyre hangs from (the bounce body or the beam node
+        DOF for a strut attached to one).
     x : ndarray
         Longitudinal position of each tyre (m, aft of the centre of gravity).
     z : ndarray
@@ -217,6 +218,13 @@ def runway_geometry(model: Model) -> RunwayGeometry:
     points, xs, zs = [], [], []
     for name in inputs:
         gear = gears[name]
+        if gear.node is not None:  # a strut on a beam node: the node's station, on the centre line
+            bm = next(b for b in model.description.beams if b.name == beam)
+            station = bm.stations[bm.w.index(gear.node)]
+            points.append(gear.node)
+            xs.append(model.description.parameters[station].value)
+            zs.append(0.0)
+            continue
         if gear.point is None:
             points.append(topo.fuselage["bounce"])
             xs.append(0.0)

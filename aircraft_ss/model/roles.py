@@ -107,6 +107,9 @@ class Gear:
         :class:`aircraft_ss.model.description.GearRole`), or None.
     tyre_law : mapping of str to float or None
         The gear's ``tyre_law`` table in SI, or None.
+    node : str or None
+        The deflection DOF (m) of the fuselage beam node the strut hangs
+        from, where it is attached to a node instead of a point; else None.
     """
 
     name: str
@@ -119,11 +122,17 @@ class Gear:
     label: str = ""
     oleo: Mapping[str, float] | None = field(default=None, hash=False)
     tyre_law: Mapping[str, float] | None = field(default=None, hash=False)
+    node: str | None = None
 
     @property
     def title(self) -> str:
         """The label, or the name where there is none."""
         return self.label or self.name
+
+    @property
+    def mount(self) -> str | None:
+        """What the strut hangs from: the fuselage point, else the beam node DOF (None: the bounce body)."""
+        return self.point or self.node
 
 
 class Topology:
@@ -137,7 +146,11 @@ class Topology:
         In declaration order.
     fuselage : mapping
         ``{"bounce": dof, "pitch": dof or None, "roll": dof or None}``, empty
-        for a model without a fuselage.
+        for a model without a fuselage; a flexible fuselage adds
+        ``"beam": name`` (its bounce and pitch are None).
+    beam_dofs : sequence of str, optional
+        The node DOFs of the fuselage beam (``w_1, psi_1, ...``), empty for
+        a rigid fuselage.
 
     Examples
     --------
@@ -149,10 +162,11 @@ class Topology:
     ['r_n', 'r_l', 'r_r']
     """
 
-    def __init__(self, occupants, gears, fuselage):
+    def __init__(self, occupants, gears, fuselage, beam_dofs=()):
         self.occupants: tuple[Occupant, ...] = tuple(occupants)
         self.gears: tuple[Gear, ...] = tuple(gears)
         self.fuselage = dict(fuselage)
+        self.beam_dofs: tuple[str, ...] = tuple(beam_dofs)
 
     def occupant(self, name: str | None = None) -> Occupant:
         """One occupant by name; by default the only one, or the first declared.
@@ -215,6 +229,27 @@ class Topology:
         """The fuselage DOFs there are: bounce, pitch, roll (in that order)."""
         return tuple(self.fuselage[r] for r in ("bounce", "pitch", "roll") if self.fuselage.get(r))
 
+    @property
+    def structure_dofs(self) -> tuple[str, ...]:
+        """The DOFs of the fuselage structure: its rigid DOFs, then the beam's node DOFs.
+
+        For a rigid fuselage these are :attr:`fuselage_dofs` (bounce, pitch,
+        roll); a beam fuselage adds its node deflections (m) and rotations
+        (rad) after its roll DOF. Empty for a model without a fuselage.
+
+        Examples
+        --------
+        >>> from aircraft_ss import paper_model
+        >>> paper_model().topology.structure_dofs
+        ('y_f', 'theta', 'phi')
+        """
+        return self.fuselage_dofs + self.beam_dofs
+
+    @property
+    def has_beam(self) -> bool:
+        """Whether the fuselage is a flexible beam (``[fuselage] beam``)."""
+        return bool(self.beam_dofs)
+
     def __repr__(self) -> str:
         occ = ", ".join(o.name for o in self.occupants) or "none"
         gears = ", ".join(g.name for g in self.gears) or "none"
@@ -262,7 +297,15 @@ def topology(source: Model | Description) -> Topology:
             raise ModelError(
                 f"{desc.source}: gear {gear.name!r}: tyre body {gear.tyre!r} belongs to "
                 f"occupant {seen[gear.tyre]!r}")
-    return Topology(occupants, gears, desc.fuselage)
+    beam = next((b for b in desc.beams if b.name == desc.fuselage.get("beam")), None) \
+        if desc.fuselage else None
+    return Topology(occupants, gears, desc.fuselage, beam.dofs if beam is not None else ())
+
+
+def _beam_nodes(desc: Description) -> set[str]:
+    """The deflection DOFs of the fuselage beam's nodes (a strut may hang from one)."""
+    name = (desc.fuselage or {}).get("beam")
+    return {w for b in desc.beams if b.name == name for w in b.w}
 
 
 def _translational(desc: Description) -> dict[str, bool]:
@@ -386,11 +429,12 @@ def infer_gears(desc: Description) -> tuple[GearRole, ...]:
     """
     trans = _translational(desc)
     bounce = desc.fuselage.get("bounce")
+    nodes = _beam_nodes(desc)
     roles = []
     for tyre in desc.links:
         ends = {tyre.top, tyre.bottom}
         grounds = [e for e in ends if e.startswith(GROUND)]
-        bodies = [e for e in ends if trans.get(e) and e != bounce]
+        bodies = [e for e in ends if trans.get(e) and e != bounce and e not in nodes]
         if len(grounds) != 1 or len(bodies) != 1:
             continue
         body = bodies[0]
@@ -399,7 +443,7 @@ def infer_gears(desc: Description) -> tuple[GearRole, ...]:
             if strut is tyre or len(other) != 1 or body not in (strut.top, strut.bottom):
                 continue
             (o,) = other
-            if _is_point(desc, o) or (o == bounce and o is not None):
+            if _is_point(desc, o) or (o == bounce and o is not None) or o in nodes:
                 roles.append(GearRole(strut.name, tyre.name, strut.name))
                 break
     return tuple(roles)
@@ -437,9 +481,10 @@ def _resolve_gear(desc: Description, role: GearRole) -> Gear:
     where = f"{desc.source}: gears.{role.name}"
     trans = _translational(desc)
     bounce = desc.fuselage.get("bounce")
+    nodes = _beam_nodes(desc)
     tyre = _link(desc, role.tyre, f"{where}.tyre")
     grounds = [e for e in (tyre.top, tyre.bottom) if e.startswith(GROUND)]
-    bodies = [e for e in (tyre.top, tyre.bottom) if trans.get(e) and e != bounce]
+    bodies = [e for e in (tyre.top, tyre.bottom) if trans.get(e) and e != bounce and e not in nodes]
     if len(grounds) != 1 or len(bodies) != 1:
         raise ModelError(f"{where}.tyre: link {tyre.name!r} must join a tyre body to a "
                          f"ground input ('ground:<input>')")
@@ -448,8 +493,10 @@ def _resolve_gear(desc: Description, role: GearRole) -> Gear:
     if body not in (strut.top, strut.bottom):
         raise ModelError(f"{where}.strut: link {strut.name!r} does not reach the tyre body {body!r}")
     (other,) = {strut.top, strut.bottom} - {body}
-    if not (_is_point(desc, other) or other == bounce):
+    if not (_is_point(desc, other) or other == bounce or other in nodes):
         raise ModelError(f"{where}.strut: link {strut.name!r} must join the tyre body to a "
-                         f"fuselage point, not to {other!r}")
+                         f"fuselage point, the fuselage bounce body or a beam node deflection, "
+                         f"not to {other!r}")
     return Gear(role.name, body, tyre.name, strut.name, other if _is_point(desc, other) else None,
-                grounds[0][len(GROUND):], strut.actuator, role.label, role.oleo, role.tyre_law)
+                grounds[0][len(GROUND):], strut.actuator, role.label, role.oleo, role.tyre_law,
+                other if other in nodes else None)

@@ -101,9 +101,11 @@ class GroundPlant:
         topo = model.topology
         self.gears = topo.gears
         if not self.gears:
-            raise ModelError(f"the {model.variant!r} variant has no gears")
-        if not topo.fuselage:
-            raise ModelError(f"the {model.variant!r} variant has no fuselage")
+            raise ModelError(f"the {model.variant!r} variant has no gears (the ground plant needs the "
+                             "gear role: a tyre link and a strut, [gears.<name>])")
+        if not topo.structure_dofs:
+            raise ModelError(f"the {model.variant!r} variant has no fuselage (the ground plant needs the "
+                             "fuselage role: [fuselage] bounce/pitch/roll or beam)")
         struts = dict(struts or {})
         unknown = set(struts) - {g.name for g in self.gears}
         if unknown:
@@ -122,7 +124,6 @@ class GroundPlant:
         x_g = np.linalg.solve(model.K, self.f_gravity)
         loads = {lk.name: -kc[lk.name][0] * float(model.U[j] @ x_g) for j, lk in enumerate(links)}
         nonlinear = {g.strut for g in self.gears} | {g.tyre_link for g in self.gears}
-        self.f_static = self.f_gravity.copy()
         self.K_l, self.C_l = model.K.copy(), model.C.copy()
         self.K_rl, self.C_rl = model.K_r.copy(), model.C_r.copy()
         for j, lk in enumerate(links):
@@ -133,8 +134,9 @@ class GroundPlant:
                 self.C_l -= c * np.outer(u, u)
                 self.K_rl -= k * np.outer(u, g)
                 self.C_rl -= c * np.outer(u, g)
-            else:
-                self.f_static += u * loads[lk.name]
+        # gravity and the static loads of everything that stays linear: the links other than
+        # the gears' and the elastic beam elements (which are not links)
+        self.f_static = self.f_gravity - self.K_l @ x_g
         laws = []
         for gear in self.gears:
             ks, cs = kc[gear.strut]
@@ -183,13 +185,18 @@ class GroundPlant:
         K_free = model.K - sum(self.laws[i].tyre.stiffness * np.outer(u, u) for i, u in enumerate(self.U_t))
         w, v = np.linalg.eigh(K_free / np.outer(np.sqrt(np.diag(model.M)), np.sqrt(np.diag(model.M))))
         R = v[:, w < 1e-9 * w.max()] / np.sqrt(np.diag(model.M))[:, None]
-        fus = [model.index(d) for d in model.topology.fuselage.values() if d]
-        target = -R.T @ self.f_gravity
-        sol, *_ = np.linalg.lstsq(R[fus].T, target, rcond=None)
-        if not np.allclose(R[fus].T @ sol, target, rtol=1e-9, atol=1e-9 * self.weight):
-            raise ModelError("the lift cannot balance the weight on the fuselage DOFs")
+        fus = [model.index(d) for d in model.topology.structure_dofs]
+        # start from the structure's own weight (a beam then carries its lift where its
+        # mass is, without bending), then the least correction that balances the whole
+        # weight's resultant and moments on the rigid-body modes R
         e = np.zeros(model.n)
-        e[fus] = sol
+        e[fus] = -self.f_gravity[fus]
+        target = -R.T @ self.f_gravity - R.T @ e
+        sol, *_ = np.linalg.lstsq(R[fus].T, target, rcond=None)
+        e[fus] += sol
+        if not np.allclose(R.T @ e, -R.T @ self.f_gravity, rtol=1e-9, atol=1e-9 * self.weight):
+            raise ModelError("the lift cannot balance the weight on the fuselage structure's DOFs "
+                             f"({', '.join(model.topology.structure_dofs)})")
         return e
 
     def _arrays(self):

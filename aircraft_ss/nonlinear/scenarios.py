@@ -38,21 +38,28 @@ def airborne_state(plant: GroundPlant, sink_rate: float = 0.0) -> np.ndarray:
         fuselage, so the occupant loads are as on the ground).
     """
     model = plant.model
-    rows, target = [], []
+    rows, target, hang = [], [], np.zeros(model.n)
     for j, (gear, law) in enumerate(zip(plant.gears, plant.laws)):
         i = model.index(gear.tyre)
         F = -plant.f_gravity[i] / plant.U_s[j, i]
         s_air = (F - law.strut.preload) / law.strut.stop_stiffness
         rows += [plant.U_s[j], plant.U_t[j]]
         target += [law.static_stroke - s_air, law.tyre_deflection]
-    nl = {g.strut for g in plant.gears} | {g.tyre_link for g in plant.gears}
-    for j, name in enumerate(model.links):
-        if name not in nl:
-            rows.append(model.U[j])
-            target.append(0.0)
-    Umat, target = np.array(rows), np.array(target)
-    x, *_ = np.linalg.lstsq(Umat, target, rcond=None)
-    if np.abs(Umat @ x - target).max() > 1e-9 * max(np.abs(target).max(), 1e-3):
+        hang += F * plant.U_s[j]
+    # equilibrium of everything that stays linear (links and beam elements) under gravity,
+    # lift equal to weight and the hanging struts, with the gear constraints as multipliers:
+    # [K_l  C^T] [x]   [f_static + lift + struts]
+    # [C    0  ] [l] = [stroke and tyre targets  ]
+    Cmat, target = np.array(rows), np.array(target)
+    scale = max(np.abs(plant.K_l).max(), 1.0)
+    rhs = plant.f_static + plant.lift_vector + hang
+    ncon = Cmat.shape[0]
+    kkt = np.block([[plant.K_l / scale, Cmat.T], [Cmat, np.zeros((ncon, ncon))]])
+    sol, *_ = np.linalg.lstsq(kkt, np.r_[rhs / scale, target], rcond=None)
+    x = sol[:model.n]
+    x += np.linalg.lstsq(Cmat, target - Cmat @ x, rcond=None)[0]  # the constraints to round-off
+    if (np.abs(Cmat @ x - target).max() > 1e-9 * max(np.abs(target).max(), 1e-3)
+            or np.abs(plant.K_l @ x - rhs).max() > 1e-8 * plant.weight):
         raise ModelError(
             f"the {model.variant!r} variant has no attitude that puts every tyre on the runway with "
             "every strut extended (a landing needs the fuselage pitch and roll DOFs, as in the 'full' "
