@@ -44,6 +44,7 @@ _EXPORTS = {
     'skyhook_design': '.designs',
     'lqr_design': '.designs',
     'lqg_design': '.designs',
+    'as_design': '.designs',
     'ActivePlant': '.plant',
     'ModalTable': '.plant',
     'active_plant': '.plant',

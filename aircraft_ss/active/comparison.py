@@ -24,7 +24,7 @@ from ..comfort.iso2631 import evaluate as _comfort_evaluate
 from ..excitation.inputs import delayed_runway_response, runway_geometry
 from ..model.core import Model
 from ..model.statespace import output_groups
-from .designs import ActiveDesign, passive_design
+from .designs import ActiveDesign, as_design, passive_design
 from .plant import ActivePlant, active_plant, role_outputs
 from .runs import Run, default_runs
 
@@ -429,12 +429,6 @@ class ComparisonResult:
         return control_plot([lines], [[ax]], ax.figure, legend)
 
 
-def _unwrap_design(d):
-    """The :class:`ActiveDesign` of an H2/H-infinity design (``aircraft_ss.active.robust``)."""
-    inner = getattr(d, "design", None)
-    return inner if isinstance(inner, ActiveDesign) else d
-
-
 def compare(model: Model, designs, runs: Sequence[Run] | None = None, *,
             occupant: str | None = None) -> ComparisonResult:
     r"""Compare the passive plant against active designs over taxi runs.
@@ -445,10 +439,11 @@ def compare(model: Model, designs, runs: Sequence[Run] | None = None, *,
         The model every design was built for.
     designs : ActiveDesign, sequence of ActiveDesign or mapping name -> ActiveDesign
         The designs; the passive plant (:func:`passive_design`) is added as
-        ``"passive"``. An H2 or H-infinity design of :mod:`aircraft_ss.active.robust`
-        (:func:`~aircraft_ss.active.robust.h2_design`,
-        :func:`~aircraft_ss.active.robust.hinf_design` on a generalized plant of the
-        active gear) stands for its ``.design``.
+        ``"passive"``. Any kind :func:`~aircraft_ss.active.designs.as_design`
+        takes: skyhook, LQR, LQG, an H2 or H-infinity design of
+        :mod:`aircraft_ss.active.robust` (its ``.design``), or a user
+        controller (a python-control LTI system from plant outputs to the
+        actuators).
     runs : sequence of Run, optional
         Default :func:`default_runs` (a 50 mm x 6 m 1-cosine bump and an
         ISO 8608 class C runway, 30 s, both at 10 m/s) at a 2 ms step, halved
@@ -495,20 +490,21 @@ def compare(model: Model, designs, runs: Sequence[Run] | None = None, *,
     """
     if not isinstance(model, Model):
         raise ValueError(f"model: expected an aircraft_ss Model, got {type(model).__name__}")
-    designs = _unwrap_design(designs)
-    if isinstance(designs, ActiveDesign):
+    if isinstance(designs, ActiveDesign) or hasattr(designs, "generalized_plant") \
+            or isinstance(designs, control.LTI):
         designs = [designs]
     if isinstance(designs, Mapping):
-        items = [(k, _unwrap_design(d)) for k, d in designs.items()]
+        items = [(k, as_design(d, model)) for k, d in designs.items()]
     elif isinstance(designs, (str, bytes)) or not isinstance(designs, Iterable):
         raise ValueError(f"designs: expected an ActiveDesign, a sequence of them or a mapping "
                          f"name -> ActiveDesign, got {designs!r}")
     else:
         items = []
         for d in designs:
-            d = _unwrap_design(d)
-            if not isinstance(d, ActiveDesign):
-                raise ValueError(f"designs: expected ActiveDesign entries, got {type(d).__name__}")
+            if not (isinstance(d, (ActiveDesign, control.LTI)) or hasattr(d, "generalized_plant")):
+                raise ValueError(f"designs: expected ActiveDesign entries (or H2/H-infinity designs, "
+                                 f"LTI controllers), got {type(d).__name__}")
+            d = as_design(d, model)
             items.append((d.name, d))
     out = {}
     for key, d in items:

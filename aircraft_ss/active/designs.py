@@ -47,6 +47,7 @@ __all__ = [
     "skyhook_design",
     "lqr_design",
     "lqg_design",
+    "as_design",
 ]
 
 
@@ -238,6 +239,82 @@ def closed_loop_design(name: str, kind: str, plant, controller, gain, *, argumen
     """
     return _finish(identifier("name", name), kind, plant, controller, gain, argument, allow_unstable,
                    estimator_gain, parameters, sysplant)
+
+
+def as_design(design, model=None, *, name: str | None = None) -> ActiveDesign:
+    """Any design as an :class:`ActiveDesign`: skyhook, LQR, LQG, H2, H-infinity or a user controller.
+
+    Every analysis that takes designs (:func:`aircraft_ss.active.compare`,
+    :func:`aircraft_ss.nonlinear.closed_loop_run`,
+    :func:`aircraft_ss.nonlinear.compare_nonlinear`, the report) passes its
+    designs through here, so they all accept the same kinds.
+
+    Parameters
+    ----------
+    design : ActiveDesign, RobustDesign or control.LTI
+        An :class:`ActiveDesign` (returned as it is); an H2 or H-infinity
+        design of :mod:`aircraft_ss.active.robust` built on a generalized
+        plant of a model (its ``.design``); or a user controller, a
+        python-control LTI system whose inputs are named as outputs of
+        :func:`active_plant` (``"acc_<point>"``, ``"vel_<point>"``,
+        ``"stroke_*"``, any plant output; SI) and whose outputs are the
+        model's actuators (N).
+    model : Model or ActivePlant, optional
+        Needed for a user controller: the model it is closed around.
+    name : str, optional
+        Name of a user controller's design; default the system's name.
+
+    Returns
+    -------
+    ActiveDesign
+
+    Raises
+    ------
+    ModelError
+        For an H2/H-infinity design on a bare ``StateSpace`` plant (no model
+        to close it around) or a user controller without ``model``.
+    ValueError
+        For a controller whose inputs are not plant outputs or whose outputs
+        are not the model's actuators, or anything else.
+
+    Examples
+    --------
+    >>> import control
+    >>> import numpy as np
+    >>> from aircraft_ss import paper_model
+    >>> model = paper_model()
+    >>> k = control.ss([], [], [], -2e5 * np.eye(3),
+    ...                inputs=["vel_nose_gear_mount", "vel_left_gear_mount", "vel_right_gear_mount"],
+    ...                outputs=["u_n", "u_l", "u_r"], name="mine")
+    >>> d = as_design(k, model)
+    >>> d.kind, d.name, d.stable
+    ('user', 'mine', True)
+    """
+    if isinstance(design, ActiveDesign):
+        return design
+    inner = getattr(design, "design", False)
+    if inner is not False and hasattr(design, "generalized_plant"):
+        if isinstance(inner, ActiveDesign):
+            return inner
+        raise ModelError(f"design {getattr(design, 'name', '?')!r}: an H2/H-infinity design on a bare "
+                         "StateSpace plant has no model to close it around; build it on "
+                         "generalized_plant(model)")
+    if isinstance(design, control.LTI):
+        if model is None:
+            raise ModelError("a user controller needs the model it is closed around (model=...)")
+        ctrl = control.ss(design)
+        ctrl = control.ss(ctrl.A, ctrl.B, ctrl.C, ctrl.D, inputs=design.input_labels,
+                          outputs=design.output_labels, name=name or design.name)
+        plant = model if isinstance(model, ActivePlant) else active_plant(
+            model, sensors=list(design.input_labels))
+        if sorted(design.output_labels) != sorted(plant.controls):
+            raise ValueError(f"design {ctrl.name!r}: a controller's outputs must be the actuators "
+                             f"{', '.join(plant.controls)}, got {', '.join(design.output_labels)}")
+        gain = -np.asarray(ctrl.D if ctrl.nstates == 0 else ctrl.C, dtype=float)
+        return closed_loop_design(identifier("name", ctrl.name), "user", plant, ctrl, gain,
+                                  argument="controller")
+    raise ValueError(f"design: expected an ActiveDesign, an H2/H-infinity design or a python-control "
+                     f"LTI controller, got {type(design).__name__}")
 
 
 def passive_design(model, name: str = "passive") -> ActiveDesign:

@@ -155,8 +155,10 @@ def closed_loop_run(plant: GroundPlant, design, profile, speed, duration, dt=1e-
     Parameters
     ----------
     plant : GroundPlant
-    design : aircraft_ss.active.ActiveDesign
-        Designed on ``plant.model`` (same actuators).
+    design : ActiveDesign, RobustDesign or control.LTI
+        Any design :func:`aircraft_ss.active.as_design` takes, on
+        ``plant.model`` (same actuators): skyhook, LQR, LQG, H2,
+        H-infinity, or a user controller from plant outputs to the actuators.
     profile : Profile
         The runway (one track).
     speed : float
@@ -190,7 +192,10 @@ def closed_loop_run(plant: GroundPlant, design, profile, speed, duration, dt=1e-
     ValueError
         For a step too coarse for the closed loop.
     """
+    from ..active.designs import as_design
+
     model = plant.model
+    design = as_design(design, model)
     if tuple(design.plant.controls) != tuple(model.actuators):
         raise ModelError(f"design {design.name!r} drives {design.plant.controls}, the model has "
                          f"{model.actuators}")
@@ -418,7 +423,9 @@ def compare_nonlinear(plant: GroundPlant, designs, profile, speed, duration, dt=
     Parameters
     ----------
     plant : GroundPlant
-    designs : sequence of aircraft_ss.active.ActiveDesign
+    designs : sequence of designs
+        Any kind :func:`aircraft_ss.active.as_design` takes (skyhook, LQR,
+        LQG, H2, H-infinity, user controllers), on ``plant.model``.
     profile : Profile
         The runway (e.g. ``runway.iso8608("C", ...)``).
     speed, duration, dt : float
@@ -431,11 +438,12 @@ def compare_nonlinear(plant: GroundPlant, designs, profile, speed, duration, dt=
     -------
     NonlinearComparison
     """
-    from ..active import passive_design
+    from ..active.designs import as_design, passive_design
     from ..algorithms.fastresponse import modal_forced_response
     from .scenarios import taxi_run
 
     model = plant.model
+    designs = [as_design(d, model) for d in designs]
     seat = f"{model.topology.occupant().seat}_ddot"
     passive = taxi_run(plant, profile, speed, duration=duration, dt=dt, method=method)
     t = passive.time
