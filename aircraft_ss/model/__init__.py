@@ -37,6 +37,8 @@ _EXPORTS = {
     'Tyre': '.gearlaws',
     'calibrate_oleo': '.gearlaws',
     'DESIGN_SINK_RATE': '.gearlaws',
+    'MassProperties': '.massprops',
+    'mass_properties': '.massprops',
     'ModalResult': '.modal',
     'modal_analysis': '.modal',
     'state_names': '.naming',

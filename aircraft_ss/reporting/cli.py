@@ -23,6 +23,38 @@ def _model(args):
     return paper_model(args.variant)
 
 
+def cmd_mass(args) -> int:
+    """``aircraft-ss mass``: total mass, centre of gravity and inertias, to check a model file.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line (see :func:`build_parser`).
+
+    Returns
+    -------
+    int
+        Exit status, 0.
+    """
+    from ..model.massprops import mass_properties
+
+    mp = mass_properties(_model(args))
+    if args.json:
+        print(json.dumps({"model": mp.model, "mass_kg": mp.mass, "x_cg_m": _finite(mp.x_cg),
+                          "z_cg_m": _finite(mp.z_cg), "pitch_inertia_kg_m2": _finite(mp.pitch_inertia),
+                          "roll_inertia_kg_m2": _finite(mp.roll_inertia),
+                          "groups": [{"group": g, "mass_kg": m, "x_cg_m": _finite(x)}
+                                     for g, m, x in mp.groups]}, indent=2))
+        return 0
+    print(mp.text())
+    return 0
+
+
+def _finite(v):
+    """A float for JSON, None for NaN."""
+    return None if v != v else float(v)
+
+
 def cmd_modes(args) -> int:
     """``aircraft-ss modes``: natural frequencies (Hz) and dominant DOFs, as a table or JSON.
 
@@ -255,7 +287,7 @@ def build_parser() -> argparse.ArgumentParser:
     Returns
     -------
     argparse.ArgumentParser
-        With the sub-commands ``modes``, ``errata``, ``report`` and ``comfort``.
+        With the sub-commands ``modes``, ``mass``, ``errata``, ``report`` and ``comfort``.
 
     Examples
     --------
@@ -277,6 +309,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--model", help="a model description file (TOML); default: the paper model")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=cmd_modes)
+
+    p = sub.add_parser("mass", help="total mass, centre of gravity and inertias (weight and balance)")
+    p.add_argument("--variant", choices=VARIANTS, default="full")
+    p.add_argument("--model", help="a model description file (TOML); default: the paper model")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.set_defaults(func=cmd_mass)
 
     p = sub.add_parser("errata", help="the paper's errata with the frequency tables (Markdown)")
     p.add_argument("--out", help="write to this file instead of printing")
