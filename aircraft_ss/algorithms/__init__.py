@@ -29,6 +29,8 @@ _EXPORTS = {
     'ReducedSystem': '.reduction',
     'balanced_truncation': '.reduction',
     'modal_truncation': '.reduction',
+    'Residualised': '.reduction',
+    'modal_residualisation': '.reduction',
     'subsystem': '.signals',
     'connect_by_name': '.signals',
     'series_by_name': '.signals',

@@ -18,7 +18,7 @@ import scipy.linalg
 
 from .fastresponse import ModalForm
 
-__all__ = ["ReducedSystem", "balanced_truncation", "modal_truncation"]
+__all__ = ["ReducedSystem", "Residualised", "balanced_truncation", "modal_truncation", "modal_residualisation"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -283,3 +283,125 @@ def modal_truncation(sys: control.StateSpace, keep=None, *, band=None,
                      states=names, inputs=list(sys.input_labels),
                      outputs=list(sys.output_labels), name=name or f"{sys.name}_modal")
     return ReducedSystem(red, np.zeros(0), float("nan"))
+
+
+@dataclass(frozen=True, eq=False)
+class Residualised:
+    """A system with its modes above a frequency replaced by their static response.
+
+    Attributes
+    ----------
+    system : control.StateSpace
+        The residualised system: the kept modes (modal states
+        ``"mode<k>..."``) and ``D + C_h (-A_h)^-1 B_h``, the discarded modes'
+        static gain; inputs and outputs named as the original's.
+    f_max : float
+        Oscillatory modes with damped frequency ``Im(lambda) / 2 pi``
+        above this (Hz) were residualised (real modes are kept: they do not
+        alias).
+    removed_hz : ndarray
+        Damped frequencies (Hz) of the residualised modes, ascending.
+    error : float
+        Largest error over the checked band, relative to each output's
+        largest response there: ``max_w |G - G_r| / max_w |G|`` over every
+        input-output pair (-).
+    band : tuple of float
+        The band (Hz) the error was measured on.
+    errors : dict
+        Output name -> its relative error (-), as ``error``.
+    """
+
+    system: control.StateSpace
+    f_max: float
+    removed_hz: np.ndarray
+    error: float
+    band: tuple
+    errors: dict = None
+
+    def error_of(self, outputs) -> float:
+        """Largest relative error (-) over some outputs (names of the system's outputs)."""
+        return max((self.errors or {}).get(o, 0.0) for o in outputs) if outputs else 0.0
+
+    def text(self) -> str:
+        """One sentence: what was residualised and the error it makes in the band."""
+        if self.removed_hz.size == 0:
+            return f"no mode above {self.f_max:g} Hz: the system as it is"
+        worst = max(self.errors, key=self.errors.get) if self.errors else "?"
+        return (f"{self.removed_hz.size} modes above {self.f_max:g} Hz ({self.removed_hz[0]:.4g} .. "
+                f"{self.removed_hz[-1]:.4g} Hz) residualised (their static response kept); largest "
+                f"error {self.error:.2g} of the largest response in {self.band[0]:g}-{self.band[1]:g} Hz "
+                f"(output {worst})")
+
+    def __str__(self) -> str:
+        return self.text()
+
+
+def modal_residualisation(sys: control.StateSpace, f_max: float, *, band=None,
+                          n_check: int = 200) -> Residualised:
+    r"""Replace the oscillatory modes above ``f_max`` by their static response (modal residualisation).
+
+    Parameters
+    ----------
+    sys : control.StateSpace
+        A stable continuous-time system.
+    f_max : float
+        Complex modes with damped frequency ``Im(lambda) / 2 pi`` above this
+        (Hz) are residualised; real modes are kept.
+    band : (float, float), optional
+        Band (Hz) on which the error is measured; default ``(0.1, f_max)``.
+    n_check : int, optional
+        Log-spaced frequencies of that check.
+
+    Returns
+    -------
+    Residualised
+
+    Notes
+    -----
+    In the real modal form ``x_h' = A_h x_h + B_h u`` of the fast modes,
+    setting ``x_h' = 0`` leaves ``y = ... + (D + C_h (-A_h)^{-1} B_h) u``:
+    exact at zero frequency, with an error that grows as
+    ``(f / f_h)^2`` below a mode at ``f_h``; the error is measured, not
+    bounded.
+
+    Examples
+    --------
+    >>> from aircraft_ss import paper_model
+    >>> g = paper_model().to_statespace()[["y_h_ddot"], ["r_n"]]
+    >>> r = modal_residualisation(g, 20.0, band=(0.1, 5.0))
+    >>> r.system.nstates, r.removed_hz.round(2).tolist(), bool(r.error < 0.01)
+    (20, [35.27], True)
+    """
+    from .fastresponse import modal_frequency_response
+
+    A, B, C, D = _check_sys(sys)
+    f_max = float(f_max)
+    if not f_max > 0:
+        raise ValueError(f"f_max must be > 0 Hz, got {f_max!r}")
+    mf = ModalForm(A)
+    lam = mf.lam[mf.keep]
+    order = np.argsort(np.abs(lam), kind="stable")
+    f = np.abs(lam[order].imag) / (2 * np.pi)
+    out = f > f_max
+    removed = np.sort(f[out])
+    band = (0.1, f_max) if band is None else tuple(float(b) for b in band)
+    if removed.size == 0:
+        return Residualised(sys, f_max, removed, 0.0, band, {})
+    if out.all():
+        raise ValueError(f"f_max: every mode is above {f_max:g} Hz")
+    kept = modal_truncation(sys, keep=[k + 1 for k in range(f.size) if not out[k]])
+    dropped = modal_truncation(sys, keep=[k + 1 for k in range(f.size) if out[k]])
+    h = dropped.system
+    static = np.asarray(h.C) @ np.linalg.solve(-np.asarray(h.A), np.asarray(h.B))
+    k = kept.system
+    red = control.ss(k.A, k.B, k.C, np.asarray(k.D) + static, states=k.state_labels,
+                     inputs=list(sys.input_labels), outputs=list(sys.output_labels),
+                     name=f"{sys.name}_residualised")
+    omega = 2 * np.pi * np.geomspace(band[0], band[1], n_check)
+    shape = (sys.noutputs, sys.ninputs, omega.size)
+    G = np.asarray(modal_frequency_response(sys, omega).complex).reshape(shape)
+    Gr = np.asarray(modal_frequency_response(red, omega).complex).reshape(shape)
+    peak = np.abs(G).max(axis=-1, keepdims=True)
+    err = (np.abs(G - Gr).max(axis=-1, keepdims=True) / np.where(peak > 0, peak, 1.0))[..., 0]
+    errors = {o: float(err[i].max()) for i, o in enumerate(sys.output_labels)}
+    return Residualised(red, f_max, removed, float(err.max()), band, errors)

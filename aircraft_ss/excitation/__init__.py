@@ -12,6 +12,8 @@ _EXPORTS = {
     'runway_geometry': '.inputs',
     'runway_system': '.inputs',
     'taxi': '.inputs',
+    'ride_band_plant': '.inputs',
+    'ISO2631_F_MAX': '.inputs',
     'taxi_inputs': '.inputs',
     'DEFAULT_SPACING': '.profiles',
     'ISO8608_BAND': '.profiles',

@@ -528,7 +528,80 @@ def _warn_unseen(profiles, geometry) -> None:
             return
 
 
-def taxi(model: Model, profile, speed, t=None, tracks=1, extend=False) -> control.TimeResponseData:
+#: Upper end of the frequency range of ISO 2631-1:1997 for health, comfort and perception
+#: (0.5 to 80 Hz, clause 1): the modes a ride run must resolve at least up to here.
+ISO2631_F_MAX = 80.0
+
+
+def ride_band_plant(model: Model, plant: control.StateSpace, dt=None, band="auto"):
+    """The plant a time run steps: modes above the ride band residualised, chosen and stated.
+
+    Parameters
+    ----------
+    model : Model
+        The model (for the names of its modes in messages).
+    plant : control.StateSpace
+        Its plant (or a part of it), stepped exactly by the modal first-order hold.
+    dt : float, optional
+        The run's step (s); None for a default grid.
+    band : "auto", float or None, optional
+        ``"auto"``: keep every mode up to the larger of 80 Hz (the top of
+        ISO 2631-1's range) and the fastest mode the step resolves with 10
+        steps per period (``1 / (10 dt)``), residualise the oscillatory modes
+        above (none for a model without such modes: the plant as it is); the
+        error is measured up to half that frequency. A float: keep
+        the modes up to that frequency (Hz). None: keep every mode.
+
+    Returns
+    -------
+    plant : control.StateSpace
+        The plant to step (names kept).
+    reduction : aircraft_ss.algorithms.reduction.Residualised or None
+        What was residualised and the error it makes in the kept band; None
+        if nothing was.
+
+    Raises
+    ------
+    ValueError
+        If the step aliases a kept mode; the message names the mode (from
+        ``model.modes()``) and says to lower the step or the band.
+
+    Examples
+    --------
+    >>> from aircraft_ss import paper_model
+    >>> m = paper_model()
+    >>> plant, red = ride_band_plant(m, m.to_statespace(), dt=2e-3)
+    >>> red is None     # every mode of the paper model is below 80 Hz
+    True
+    """
+    from ..algorithms.reduction import modal_residualisation
+
+    if band == "auto":
+        f_keep = ISO2631_F_MAX if dt is None else max(ISO2631_F_MAX, 1.0 / (10.0 * dt))
+    elif band is None:
+        f_keep = None
+    else:
+        f_keep = positive("band", band, "Hz")
+    red = None
+    if f_keep is not None:
+        if fastest_mode(plant.A) / (2 * np.pi) > f_keep:
+            red = modal_residualisation(plant, f_keep, band=(0.1, f_keep / 2))
+            plant = red.system
+    if dt is not None:
+        try:
+            check_step(dt, fastest_mode(plant.A), "t", stacklevel=4)
+        except ValueError as exc:
+            f = fastest_mode(plant.A) / (2 * np.pi)
+            modes = model.modes()
+            j = int(np.argmin(np.abs(np.asarray(modes.frequencies_hz) - f)))
+            name = modes.names[j] if getattr(modes, "names", None) else f"mode {j + 1}"
+            raise ValueError(f"{exc}; the mode is {name!r} ({modes.frequencies_hz[j]:.4g} Hz); an "
+                             f"exact step needs no limit but the samples would alias it: lower "
+                             f"the step, or give band=<Hz> below it to residualise it") from None
+    return plant, red
+
+
+def taxi(model: Model, profile, speed, t=None, tracks=1, extend=False, band="auto") -> control.TimeResponseData:
     """Time response to taxiing over a runway profile, each tyre exactly delayed.
 
     Parameters
@@ -552,13 +625,21 @@ def taxi(model: Model, profile, speed, t=None, tracks=1, extend=False) -> contro
     extend : bool, optional
         Allow a run longer than the profile: beyond its end the runway is flat
         at the last height. Default False (a longer run is an error).
+    band : "auto", float or None, optional
+        Modes above the ride band (:func:`ride_band_plant`): by default those
+        above 80 Hz and above what the step resolves are residualised (a
+        beam fuselage's high element modes), with the error stated in
+        ``.reduction``; a float keeps the modes up to it (Hz); None keeps
+        every mode.
 
     Returns
     -------
     control.TimeResponseData
         ``.time`` (s); ``.outputs`` named as the plant's outputs; ``.inputs``
         the runway height under each tyre (``r_n, r_l, r_r``, m); the plant
-        starts at rest at its static equilibrium (``x = 0``).
+        starts at rest at its static equilibrium (``x = 0``); ``.reduction``
+        the :class:`~aircraft_ss.algorithms.reduction.Residualised` of the
+        modes left out, or None.
 
     Raises
     ------
@@ -605,10 +686,9 @@ def taxi(model: Model, profile, speed, t=None, tracks=1, extend=False) -> contro
     3.0 s, peak head acceleration 24.96 m/s^2
     """
     given = t is not None
-    plant, t, U = _taxi_setup(model, profile, speed, t, tracks, extend)
+    plant, t, U, red = _taxi_setup(model, profile, speed, t, tracks, extend, band)
     if given:
         dt = float(t[1] - t[0])
-        check_step(dt, fastest_mode(plant.A), "t")
         profiles = list(profile) if isinstance(profile, (tuple, list)) else [profile]
         spacing = min(p.spacing for p in profiles)
         V = float(speed)
@@ -618,7 +698,9 @@ def taxi(model: Model, profile, speed, t=None, tracks=1, extend=False) -> contro
                 f"profile spacing ({spacing:.3g} m): the runway between samples is skipped and the "
                 f"result is approximate; use t=None (the default grid) or a step of at most "
                 f"{spacing / V:.3g} s", RuntimeWarning, stacklevel=2)
-    return modal_forced_response(plant, t, U)
+    res = modal_forced_response(plant, t, U)
+    res.reduction = red
+    return res
 
 
 def taxi_inputs(model: Model, profile, speed, t=None, tracks=1, extend=False):
@@ -649,12 +731,13 @@ def taxi_inputs(model: Model, profile, speed, t=None, tracks=1, extend=False):
            [0.  , 0.  , 0.  , 0.01],
            [0.  , 0.  , 0.  , 0.01]])
     """
-    _, t, U = _taxi_setup(model, profile, speed, t, tracks, extend)
+    _, t, U, _ = _taxi_setup(model, profile, speed, t, tracks, extend, band=False)
     return t, U
 
 
-def _taxi_setup(model, profile, speed, t, tracks, extend):
-    """Validated (plant, t, U) of a taxi run."""
+def _taxi_setup(model, profile, speed, t, tracks, extend, band=False):
+    """Validated (plant, t, U, reduction) of a taxi run: the plant residualised above ``band``
+    (:func:`ride_band_plant`; ``False``: the plant as it is, unchecked)."""
     geometry = runway_geometry(model)
     ntr = _tracks(tracks)
     V = check_speed(speed)
@@ -670,13 +753,18 @@ def _taxi_setup(model, profile, speed, t, tracks, extend):
             raise ValueError(f"profile must be an aircraft_ss.excitation.profiles.Profile, got {type(p).__name__}")
     length = min(p.length for p in profiles)
     plant, inputs = _ground_plant(model)
+    red = None
     if t is None:
         duration = (length + (geometry.wheelbase if extend else 0.0)) / V
+        if band is not False:
+            plant, red = ride_band_plant(model, plant, None, band)
         t = _default_time(plant, duration, min(p.spacing for p in profiles), V)
         if not extend:
             _warn_unseen(profiles, geometry)
     else:
         t = _time(t)
+        if band is not False:
+            plant, red = ride_band_plant(model, plant, float(t[1] - t[0]), band)
     if not extend and V * t[-1] > length * (1 + 1e-9) + 1e-12:
         raise ValueError(
             f"t runs to {t[-1]:g} s, but at {V:g} m/s the profile ({length:g} m) ends at "
@@ -687,7 +775,7 @@ def _taxi_setup(model, profile, speed, t, tracks, extend):
         for i, d in enumerate(geometry.offsets):
             if weights[i, k]:
                 U[i] += weights[i, k] * p.height_at(p.distance[0] + V * t - d)
-    return plant, t, U
+    return plant, t, U, red
 
 
 def landing_impact(model: Model, sink_rate, t, damping=True) -> control.TimeResponseData:
