@@ -11,6 +11,7 @@ from scipy import integrate
 
 from .._checks import check_speed
 from .._limits import check_samples
+from ..algorithms.fastresponse import modal_frequency_response
 from ..algorithms.grids import frequency_grid
 from ..algorithms.signals import subsystem
 from ..analysis.freevibration import damped_modes
@@ -653,7 +654,7 @@ class TwoTrackResult:
 
 def two_track_rms(model, roughness_class, speed, outputs=None, weighting="Wk", band=_BAND,
                   n_freq=None, coherence="isotropic", separation=None) -> TwoTrackResult:
-    r"""Analytic r.m.s. responses to taxiing on two random runway tracks.
+    r"""Analytic r.m.s. responses to taxiing on a random runway surface, each tyre on its own track.
 
     Parameters
     ----------
@@ -661,7 +662,7 @@ def two_track_rms(model, roughness_class, speed, outputs=None, weighting="Wk", b
         Model with runway inputs and main tyres left and right of the centre
         line (the paper model, the flexible model).
     roughness_class : {"A", ..., "H"}
-        ISO 8608 class of both tracks.
+        ISO 8608 class of the surface (every track).
     speed : float
         Taxi speed (m/s), > 0.
     outputs : sequence of str, optional
@@ -674,29 +675,37 @@ def two_track_rms(model, roughness_class, speed, outputs=None, weighting="Wk", b
     n_freq : int, optional
         Grid size; default as :func:`aircraft_ss.comfort.randomrunway.random_runway_rms`.
     coherence : {"isotropic", "identical", "independent"} or callable, optional
-        Coherence between the tracks (:func:`isotropic_coherence` by default).
+        Coherence between two tracks as a function of their lateral distance
+        (:func:`~aircraft_ss.excitation.tracks.isotropic_coherence` of an
+        isotropic surface by default); ``"identical"``: every tyre on one
+        track, the one-track result.
     separation : float, optional
-        Track distance (m); default the lateral distance of the main tyres
-        (``2 l_l`` = 3 m for the paper).
+        Distance between the main tyres' tracks (m); default their lateral
+        distance in the geometry (``2 l_l`` = 3 m for the paper); the other
+        tyres' offsets scale with it.
 
     Returns
     -------
     TwoTrackResult
+        ``rho`` is the coherence of the widest pair (the main tyres).
 
     Notes
     -----
-    With ``H_L``, ``H_R`` the exact two-track runway transfer functions
-    (:func:`aircraft_ss.excitation.delayed_runway_response` with
-    ``tracks=2``: each main tyre on its side's track, the nose tyre on their
-    mean, wheelbase delay included) and the cross spectrum ``rho G_t``,
+    Each tyre ``i`` runs on the line of the surface at its lateral offset
+    ``z_i`` (:func:`aircraft_ss.excitation.runway_geometry`; the nose tyre on
+    the centre line), ``tau_i`` behind the leading tyre. With ``H_i`` the
+    plant's response to runway input ``i`` and the cross spectrum of two
+    lines ``rho(n, |z_i - z_j|) G_t``,
 
     .. math::
 
-        G_y = |W|^2 G_t \left(|H_L|^2 + |H_R|^2 + 2 \rho\,
-        \mathrm{Re}(H_L \bar H_R)\right),
+        G_y = |W|^2 G_t \sum_{i,j} \rho_{ij}\, H_i \bar H_j\, e^{-j\omega(\tau_i - \tau_j)},
 
-    which for identical tracks (``rho = 1``) is ``|W|^2 G_t |H_L + H_R|^2``,
-    the one-track result of :func:`aircraft_ss.comfort.randomrunway.random_runway_rms`.
+    which for ``rho = 1`` is ``|W|^2 G_t |\sum_i H_i e^{-j\omega\tau_i}|^2``, the
+    one-track result of :func:`aircraft_ss.comfort.randomrunway.random_runway_rms`,
+    and for independent lines ``|W|^2 G_t \sum_i |H_i|^2``. On an isotropic
+    surface the nose tyre's input has the full spectrum and is partly
+    coherent with each main tyre's (at half the main-gear track).
 
     Examples
     --------
@@ -704,7 +713,7 @@ def two_track_rms(model, roughness_class, speed, outputs=None, weighting="Wk", b
     >>> from aircraft_ss.comfort.randomrunway import two_track_rms
     >>> r = two_track_rms(paper_model(), "C", 10.0, outputs=("y_s_ddot", "phi_ddot"))
     >>> print(f"a_w = {r.a_w:.2f} m/s^2, roll {r.rms['phi_ddot']:.3f} rad/s^2")
-    a_w = 1.68 m/s^2, roll 0.465 rad/s^2
+    a_w = 2.18 m/s^2, roll 0.465 rad/s^2
     """
     cls = _roughness_class(roughness_class)
     V = check_speed(speed)
@@ -716,20 +725,34 @@ def two_track_rms(model, roughness_class, speed, outputs=None, weighting="Wk", b
     if separation is None:
         separation = float(geometry.z.max() - geometry.z.min())
     f = _grid(model, band, V, n_freq)
-    rho = track_coherence(coherence, f / V, separation)
-    plant = model.to_statespace()[list(outputs), :]
-    HL, HR = [], []
+    # every tyre on its own line of the surface: at its lateral offset (the nose on the centre
+    # line), delayed by its distance behind the leading tyre; the cross spectrum of each pair
+    # is the coherence at their lateral distance times the track spectrum
+    z = np.asarray(geometry.z, dtype=float)
+    if np.ptp(z) > 0:
+        z = z * (float(separation) / float(np.ptp(z)))
+    plant = model.to_statespace()[list(outputs), list(geometry.inputs)]
+    tau = geometry.delays(V)
+    H = []
     for start in range(0, f.size, _CHUNK):
-        fr = delayed_runway_response(plant, geometry, 2 * np.pi * f[start:start + _CHUNK], V, tracks=2)
-        H = np.asarray(fr.complex).reshape(len(outputs), 2, -1)
-        HL.append(H[:, 0])
-        HR.append(H[:, 1])
-    HL, HR = np.concatenate(HL, axis=1), np.concatenate(HR, axis=1)
+        w = 2 * np.pi * f[start:start + _CHUNK]
+        Hc = np.asarray(modal_frequency_response(plant, w).complex).reshape(
+            len(outputs), len(geometry.inputs), w.size)
+        H.append(Hc * np.exp(-1j * np.multiply.outer(tau, w))[None])
+    H = np.concatenate(H, axis=-1)
+    pairs = {}
+    for i in range(z.size):
+        for j in range(i + 1, z.size):
+            pairs[i, j] = track_coherence(coherence, f / V, abs(z[i] - z[j]))
+    widest = max(pairs, key=lambda ij: abs(z[ij[0]] - z[ij[1]])) if pairs else None
+    rho = pairs[widest] if widest else np.ones_like(f)
     Gt = _runway_psd(f, V, cls)
     W2 = None if W is None else np.abs(W(2j * np.pi * f)) ** 2
     psd, rms, wrms = {}, {}, {}
     for k, o in enumerate(outputs):
-        gain = np.abs(HL[k]) ** 2 + np.abs(HR[k]) ** 2 + 2 * rho * np.real(HL[k] * np.conj(HR[k]))
+        gain = (np.abs(H[k]) ** 2).sum(axis=0)
+        for (i, j), r in pairs.items():
+            gain = gain + 2 * r * np.real(H[k, i] * np.conj(H[k, j]))
         psd[o] = np.clip(gain, 0, None) * Gt
         rms[o] = _rms(psd[o], f)
         if W2 is not None and o.endswith("_ddot"):
