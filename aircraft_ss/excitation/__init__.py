@@ -32,6 +32,7 @@ _EXPORTS = {
     'isotropic_coherence': '.tracks',
     'track_coherence': '.tracks',
     'two_track_profiles': '.tracks',
+    'surface_profiles': '.tracks',
 }
 
 __all__ = list(_EXPORTS)

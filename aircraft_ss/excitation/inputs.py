@@ -119,22 +119,25 @@ class RunwayGeometry:
 
         Parameters
         ----------
-        tracks : {1, 2}
-            Number of runway tracks.
+        tracks : {1, 2, 3}
+            Number of runway tracks (3: one line per tyre).
 
         Returns
         -------
         list of str
-            ``["r"]`` or ``["r_left", "r_right"]``.
+            ``["r"]``, ``["r_left", "r_right"]``, or ``"r_<input>"`` per tyre.
         """
-        return ["r"] if _tracks(tracks) == 1 else ["r_left", "r_right"]
+        ntr = _tracks(tracks)
+        if ntr == 3:
+            return [f"r_{name}" for name in self.inputs]
+        return ["r"] if ntr == 1 else ["r_left", "r_right"]
 
     def track_weights(self, tracks) -> np.ndarray:
         """Share of each track in each tyre's input.
 
         Parameters
         ----------
-        tracks : {1, 2}
+        tracks : {1, 2, 3}
             Number of runway tracks.
 
         Returns
@@ -142,9 +145,22 @@ class RunwayGeometry:
         ndarray, shape (n_inputs, tracks)
             One track: all ones. Two tracks: ``[1, 0]`` for a tyre left of
             the centre line, ``[0, 1]`` right of it, ``[0.5, 0.5]`` on it (-).
+            Three: one line of the surface per tyre (the identity; the
+            lines at the tyres' offsets, :func:`aircraft_ss.excitation.tracks.surface_profiles`).
+
+        Raises
+        ------
+        ModelError
+            For three tracks on a model without three runway inputs.
         """
-        if _tracks(tracks) == 1:
+        ntr = _tracks(tracks)
+        if ntr == 1:
             return np.ones((len(self.inputs), 1))
+        if ntr == 3:
+            if len(self.inputs) != 3:
+                raise ModelError(f"tracks=3 is one line per tyre; the model has {len(self.inputs)} "
+                                 "runway inputs: give one profile per input with tracks=len(inputs)")
+            return np.eye(3)
         side = np.sign(np.round(self.z, 12))
         return np.column_stack([np.where(side > 0, 1.0, np.where(side < 0, 0.0, 0.5)),
                                 np.where(side < 0, 1.0, np.where(side > 0, 0.0, 0.5))])
@@ -248,8 +264,8 @@ def runway_geometry(model: Model) -> RunwayGeometry:
 
 
 def _tracks(tracks) -> int:
-    if tracks not in (1, 2) or isinstance(tracks, bool):
-        raise ValueError(f"tracks must be 1 or 2, got {tracks!r}")
+    if tracks not in (1, 2, 3) or isinstance(tracks, bool):
+        raise ValueError(f"tracks must be 1, 2 or 3 (one line per tyre), got {tracks!r}")
     return int(tracks)
 
 
@@ -744,8 +760,9 @@ def _taxi_setup(model, profile, speed, t, tracks, extend, band=False):
     if ntr == 1:
         profiles = [profile]
     else:
-        if not (isinstance(profile, (tuple, list)) and len(profile) == 2):
-            raise ValueError("profile must be a pair (left, right) of runway.Profile for tracks=2, "
+        if not (isinstance(profile, (tuple, list)) and len(profile) == ntr):
+            what = "a pair (left, right)" if ntr == 2 else f"one per tyre ({', '.join(geometry.inputs)})"
+            raise ValueError(f"profile must be {what} of runway.Profile for tracks={ntr}, "
                              f"got {type(profile).__name__}")
         profiles = list(profile)
     for p in profiles:

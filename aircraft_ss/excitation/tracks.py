@@ -1,9 +1,13 @@
-"""Two runway tracks: left and right main tyres on partly correlated random profiles.
+"""Runway tracks: every tyre on its own line of one random surface, partly correlated.
 
 A random runway is a two-dimensional surface; the left and right main tyres,
-``2 l_l`` apart, roll on two parallel tracks of it, and the nose tyre on the
-centre line between them (as :func:`aircraft_ss.excitation.taxi` with
-``tracks=2`` models it, on the mean of the two). For a homogeneous and
+``2 l_l`` apart, roll on two parallel lines of it, and the nose tyre on the
+centre line between them: a third line, with the full spectrum, coherent with
+each main line by the coherence at ``l_l`` (:func:`surface_profiles` and
+``tracks=3`` of :func:`aircraft_ss.excitation.taxi`;
+:func:`aircraft_ss.comfort.randomrunway.two_track_rms` spectrally). The
+older ``tracks=2`` of ``taxi`` puts the nose tyre on the mean of the two main
+tracks, which carries only ``(1 + rho) / 2`` of the spectrum. For a homogeneous and
 isotropic surface whose track spectrum is ``G_d(n) ~ n^-w`` the cross
 spectrum of two parallel tracks a distance ``d`` apart is real and equals
 ``rho(n) G_d(n)`` with the coherence function
@@ -35,7 +39,8 @@ from scipy import special
 from .._checks import positive
 from .profiles import DEFAULT_SPACING, ISO8608_BAND, ISO8608_N0, Profile, iso8608_level, profile_grid
 
-__all__ = ["COHERENCES", "isotropic_coherence", "track_coherence", "two_track_profiles"]
+__all__ = ["COHERENCES", "isotropic_coherence", "track_coherence", "two_track_profiles",
+           "surface_profiles"]
 
 #: Named coherence models between the two tracks.
 COHERENCES = ("isotropic", "identical", "independent")
@@ -186,3 +191,84 @@ def two_track_profiles(roughness_class, length, separation, seed=None, spacing=D
         h = np.fft.irfft(0.5 * N * amp * c, n=N)
         out.append(Profile(x, h - h[0], f"ISO 8608 class {cls}, {side} track"))
     return out[0], out[1]
+
+
+def surface_profiles(roughness_class, length, offsets, seed=None, spacing=DEFAULT_SPACING, *,
+                     band=ISO8608_BAND, coherence="isotropic") -> tuple[Profile, ...]:
+    """Lines of one random surface at lateral offsets: an ISO 8608 profile each, mutually coherent.
+
+    Parameters
+    ----------
+    roughness_class : {"A", ..., "H"}
+        ISO 8608 class (class mean).
+    length : float
+        Profile length (m).
+    offsets : sequence of float
+        Lateral position of each line (m), e.g. ``runway_geometry(model).z``
+        (the nose tyre on the centre line, the mains at ``+-l_l``).
+    seed : int or numpy.random.Generator, optional
+        Random phases.
+    spacing : float, optional
+        Sample spacing (m).
+    band : (float, float), optional
+        Spatial-frequency band (cycle/m) that carries the spectrum.
+    coherence : {"isotropic", "identical", "independent"} or callable, optional
+        Coherence of two lines as a function of their distance
+        (:func:`isotropic_coherence` by default).
+
+    Returns
+    -------
+    tuple of Profile
+        One per offset, each starting at zero height.
+
+    Notes
+    -----
+    At each spatial frequency ``n_k`` the lines' harmonics are ``L_k e_k``
+    with ``e_k`` independent unit phasors and ``L_k L_k^T = C_k`` the
+    coherence matrix ``C_k[i, j] = rho(n_k, |z_i - z_j|)`` (its symmetric
+    square root, which also serves the singular ``"identical"`` case): each
+    line has the spectrum ``G_d`` and each pair the cross spectrum
+    ``rho G_d``, in expectation over the phases.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from aircraft_ss.excitation.tracks import surface_profiles
+    >>> nose, left, right = surface_profiles("C", 100.0, [0.0, 1.5, -1.5], seed=2, coherence="identical")
+    >>> bool(np.allclose(nose.height, left.height, atol=1e-15) and np.allclose(left.height, right.height, atol=1e-15))
+    True
+    """
+    level = iso8608_level(roughness_class)
+    length = positive("length", length, "m")
+    spacing = positive("spacing", spacing, "m")
+    z = np.asarray(offsets, dtype=float).ravel()
+    if z.size < 1 or not np.all(np.isfinite(z)):
+        raise ValueError("offsets must be finite lateral positions (m), at least one")
+    lo, hi = (float(b) for b in band)
+    x = profile_grid(length, spacing)
+    dx = x[1] - x[0]
+    N = x.size
+    k = np.arange(N // 2 + 1)
+    n = k / (N * dx)
+    keep = (n >= lo) & (n <= hi) & (k > 0) & (2 * k < N)
+    if not keep.any():
+        raise ValueError(f"band {lo:g}-{hi:g} cycle/m holds no frequency of a {length:g} m profile")
+    rng = np.random.default_rng(seed)
+    phases = np.exp(1j * rng.uniform(0.0, 2 * np.pi, size=(z.size, k.size)))
+    amp = np.zeros(k.size)
+    amp[keep] = np.sqrt(2 * level * (n[keep] / ISO8608_N0) ** -2 / (N * dx))
+    C = np.ones((k.size, z.size, z.size))
+    for i in range(z.size):
+        for j in range(i + 1, z.size):
+            rho = np.zeros(k.size)
+            rho[keep] = track_coherence(coherence, n[keep], abs(z[i] - z[j]))
+            C[:, i, j] = C[:, j, i] = rho
+    w, V = np.linalg.eigh(C)
+    L = V * np.sqrt(np.clip(w, 0.0, None))[:, None, :] @ np.swapaxes(V, 1, 2)   # symmetric square root
+    coef = np.einsum("kij,jk->ik", L, phases)
+    cls = roughness_class.strip().upper()
+    out = []
+    for i in range(z.size):
+        h = np.fft.irfft(0.5 * N * amp * coef[i], n=N)
+        out.append(Profile(x, h - h[0], f"ISO 8608 class {cls}, line at {z[i]:+g} m"))
+    return tuple(out)
