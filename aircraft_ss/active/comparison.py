@@ -21,7 +21,7 @@ from .._limits import check_step, fastest_mode
 from ..algorithms.fastresponse import modal_forced_response
 from ..algorithms.signals import subsystem
 from ..comfort.iso2631 import evaluate as _comfort_evaluate
-from ..excitation.inputs import delayed_runway_response, runway_geometry
+from ..excitation.inputs import delayed_runway_response, ride_band_plant, runway_geometry
 from ..model.core import Model
 from ..model.statespace import output_groups
 from .designs import ActiveDesign, as_design, passive_design
@@ -53,8 +53,8 @@ def _rms(y):
     return float(np.sqrt(np.mean(np.square(y))))
 
 
-def _simulate(design: ActiveDesign, run: Run) -> control.TimeResponseData:
-    cl = design.closed_loop
+def _simulate(design: ActiveDesign, run: Run, cl=None) -> control.TimeResponseData:
+    cl = design.closed_loop if cl is None else cl
     U = np.zeros((cl.ninputs, run.time.size))
     for k, g in enumerate(run.ground_inputs):
         U[cl.input_labels.index(g)] = run.inputs[k]
@@ -430,7 +430,7 @@ class ComparisonResult:
 
 
 def compare(model: Model, designs, runs: Sequence[Run] | None = None, *,
-            occupant: str | None = None) -> ComparisonResult:
+            occupant: str | None = None, band="auto") -> ComparisonResult:
     r"""Compare the passive plant against active designs over taxi runs.
 
     Parameters
@@ -451,6 +451,12 @@ def compare(model: Model, designs, runs: Sequence[Run] | None = None, *,
     occupant : str, optional
         The occupant (:attr:`Model.topology`) whose seat and head give
         ``seat_a_w`` and ``head_rms``; default the first declared.
+    band : "auto", float or None, optional
+        The closed-loop modes the runs keep
+        (:func:`aircraft_ss.excitation.ride_band_plant`): by default the
+        oscillatory ones above the larger of 80 Hz and what a run's step
+        resolves are residualised (a beam fuselage's element modes); None
+        keeps every mode.
 
     Returns
     -------
@@ -520,7 +526,10 @@ def compare(model: Model, designs, runs: Sequence[Run] | None = None, *,
         out[key] = d
     plant = active_plant(model)
     designs = {"passive": passive_design(plant), **out}
-    omega_max = max(fastest_mode(d.closed_loop.A) for d in designs.values())
+    def loop(d, dt):
+        return ride_band_plant(model, d.closed_loop, dt, band)[0] if band is not None else d.closed_loop
+
+    omega_max = max(fastest_mode(loop(d, None).A) for d in designs.values())
     if runs is None:
         # 2 ms, or the power-of-two fraction of it that gives the fastest closed-loop
         # mode at least 10 steps per period (python-control users rerun with finer runs)
@@ -541,12 +550,17 @@ def compare(model: Model, designs, runs: Sequence[Run] | None = None, *,
         raise ValueError("runs: run names must be unique")
     occ = model.topology.occupant(occupant).name if (
         model.topology.occupants or occupant is not None) else None
+    loops = {}
     for r in runs:
-        check_step(float(r.time[1] - r.time[0]), omega_max, f"runs: run {r.name!r}", stacklevel=3)
+        dt = float(r.time[1] - r.time[0])
+        for k, d in designs.items():
+            loops[r.name, k] = loop(d, dt)
+        check_step(dt, max(fastest_mode(loops[r.name, k].A) for k in designs),
+                   f"runs: run {r.name!r}", stacklevel=3)
     metrics, responses = {}, {}
     for r in runs:
         for k, d in designs.items():
-            resp = _simulate(d, r)
+            resp = _simulate(d, r, loops[r.name, k])
             responses[r.name, k] = resp
             metrics[r.name, k] = _metrics(resp, d.plant, occ)
     return ComparisonResult(designs, runs, metrics, responses, occ)

@@ -94,14 +94,24 @@ def gear_mounts(model: Model) -> dict[str, tuple[str, float]]:
     Returns
     -------
     dict of str to (str, float)
-        Actuator input name (N) -> the fuselage point its strut attaches to
-        and the sign (+1.0 or -1.0, -) of the actuator force on that point.
+        Actuator input name (N) -> the fuselage point (or beam node DOF) its
+        strut attaches to and the sign (+1.0 or -1.0, -) of the actuator
+        force on it.
     """
     links = {link.name: link for link in model.description.links}
     out = {}
     for gear in model.topology.gears:
-        if gear.actuator and gear.point:
-            out[gear.actuator] = (gear.point, 1.0 if links[gear.strut].top == gear.point else -1.0)
+        if gear.actuator and gear.mount:
+            out[gear.actuator] = (gear.mount, 1.0 if links[gear.strut].top == gear.mount else -1.0)
+    return out
+
+
+def _mount_vectors(model: Model) -> dict[str, np.ndarray]:
+    """Motion vector (m per unit DOF) of every fuselage point and of every beam node a strut hangs from."""
+    out = {p: model.point_vector(p) for p in model.points}
+    for gear in model.topology.gears:
+        if gear.node:
+            out[gear.node] = np.eye(model.n)[model.index(gear.node)]
     return out
 
 
@@ -410,14 +420,13 @@ def active_plant(model: Model, sensors: str | Sequence[str] = "realistic") -> Ac
     F = Dv[:, :ng]
     scale = max(np.abs(F).max(initial=0.0), 1e-300)
     names, Crows, Drows = [], [], []
-    for p in model.points:
-        pv = model.point_vector(p)
+    mounts = _mount_vectors(model)
+    for p, pv in mounts.items():
         if np.all(np.abs(pv @ F) <= 1e-12 * scale):
             names.append(f"acc_{p}")
             Crows.append(pv @ A[n:])
             Drows.append(pv @ B[n:])
-    for p in model.points:
-        pv = model.point_vector(p)
+    for p, pv in mounts.items():
         names.append(f"vel_{p}")
         Crows.append(pv @ Cv)
         Drows.append(pv @ Dv)
