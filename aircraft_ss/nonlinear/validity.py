@@ -123,6 +123,20 @@ class LinearComparison:
         return control_plot([lines], [[ax]], ax.figure, legend)
 
 
+def _linear_outputs(plant):
+    """The linear plant's stroke output of each gear and the first occupant's floor output, from the roles."""
+    from ..model.naming import floor_outputs, short_names
+
+    model = plant.model
+    key = short_names(link.actuator for link in model.description.links if link.actuator)
+    floors = floor_outputs(model)
+    if not floors:
+        raise ModelError("the linear comparison needs an occupant on a fuselage point (the occupant "
+                         "role, [occupants.<name>] with its point)")
+    return ([f"stroke_{key[g.actuator]}" for g in plant.gears],
+            floors.get(model.topology.occupant().name, next(iter(floors.values()))))
+
+
 def compare_bumps(plant: GroundPlant, heights, speed=20.0, length=5.0, dt=5e-4,
                   tolerance=0.1) -> LinearComparison:
     """Nonlinear against linear taxi runs over 1-cosine bumps of growing height.
@@ -155,7 +169,7 @@ def compare_bumps(plant: GroundPlant, heights, speed=20.0, length=5.0, dt=5e-4,
     model = plant.model
     if any(g.actuator is None for g in plant.gears):
         raise ModelError("compare_bumps needs a stroke output, i.e. an actuator, on every gear")
-    strokes = [f"stroke_{g.actuator[2:] if g.actuator.startswith('u_') else g.actuator}" for g in plant.gears]
+    strokes, floor = _linear_outputs(plant)
     k = np.array([l.strut.stiffness(l.static_stroke) for l in plant.laws])
     c = np.array([l.strut.damping for l in plant.laws])
     nl, li = [], []
@@ -166,7 +180,7 @@ def compare_bumps(plant: GroundPlant, heights, speed=20.0, length=5.0, dt=5e-4,
         sd = np.gradient(s, run.time, axis=1)
         nl.append([np.abs(run.strut_force - np.array([l.static_load for l in plant.laws])[:, None]).max(),
                    run.pilot_peak])
-        li.append([np.abs(k[:, None] * s + c[:, None] * sd).max(), np.abs(out["floor_ddot"]).max()])
+        li.append([np.abs(k[:, None] * s + c[:, None] * sd).max(), np.abs(out[floor]).max()])
     return LinearComparison("bump height (m)", heights, np.array(nl), np.array(li), tolerance)
 
 
@@ -201,7 +215,7 @@ def compare_landings(plant: GroundPlant, sink_rates, duration=1.0, dt=2.5e-4,
     model = plant.model
     if any(g.actuator is None for g in plant.gears):
         raise ModelError("compare_landings needs a stroke output, i.e. an actuator, on every gear")
-    strokes = [f"stroke_{g.actuator[2:] if g.actuator.startswith('u_') else g.actuator}" for g in plant.gears]
+    strokes, floor = _linear_outputs(plant)
     k = np.array([l.strut.stiffness(l.static_stroke) for l in plant.laws])
     c = np.array([l.strut.damping for l in plant.laws])
     nl, li = [], []
@@ -212,5 +226,5 @@ def compare_landings(plant: GroundPlant, sink_rates, duration=1.0, dt=2.5e-4,
         s = np.array([out[name] for name in strokes])
         sd = np.gradient(s, run.time, axis=1)
         nl.append([run.strut_force.max(), run.pilot_peak])
-        li.append([np.abs(k[:, None] * s + c[:, None] * sd).max(), np.abs(out["floor_ddot"]).max()])
+        li.append([np.abs(k[:, None] * s + c[:, None] * sd).max(), np.abs(out[floor]).max()])
     return LinearComparison("sink rate (m/s)", rates, np.array(nl), np.array(li), tolerance)

@@ -151,12 +151,21 @@ def cmd_report(args) -> int:
         print(f"aircraft-ss report: {line}", file=sys.stderr, flush=True)
 
     progress = None if args.quiet else progress
+    band = getattr(args, "band", "auto")
+    if band == "all":
+        band = None
+    elif band != "auto":
+        try:
+            band = float(band)
+        except ValueError:
+            raise ValueError(f"--band: expected 'auto', 'all' or a frequency in Hz, got {band!r}") from None
+    dt = getattr(args, "dt", None)
     if getattr(args, "model", None):
         index = write_report(args.out, force=args.force, model=load_model(args.model, "full"),
-                             progress=progress)
+                             progress=progress, dt=dt, band=band)
         print(f"wrote the report on {args.model}: {index}")
         return 0
-    index = write_report(args.out, force=args.force, progress=progress)
+    index = write_report(args.out, force=args.force, progress=progress, dt=dt, band=band)
     print(f"wrote the reproduction report: {index}")
     return 0
 
@@ -329,6 +338,11 @@ def build_parser() -> argparse.ArgumentParser:
                    help="no progress lines on stderr")
     p.add_argument("--model", help="a model description file (TOML): the same analyses for "
                                    "that model; default: the paper model and its reproduction")
+    p.add_argument("--dt", type=float, default=None,
+                   help="step (s) of the linear time runs; default 0.002")
+    p.add_argument("--band", default="auto",
+                   help="modes the time runs keep: 'auto' (default: residualise those above the "
+                        "larger of 80 Hz and 1/(10 dt)), a frequency in Hz, or 'all'")
     p.set_defaults(func=cmd_report)
 
     add_comfort_parser(sub)

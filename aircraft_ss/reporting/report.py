@@ -46,11 +46,12 @@ from pathlib import Path
 import numpy as np
 
 from .._version import __version__
+from ..exceptions import ModelError
 from ..model.core import Model
 from ..model.shipped import paper_model, paper_results
 from ..model.variants import make_variant
 from ._safe_io import DirectoryHandle, UnsafeWriteError, check_directory
-from .sections import _section_flexible, _section_nonlinear
+from .sections import SectionSkipped, _section_flexible, _section_mass, _section_nonlinear
 
 __all__ = ["write_report", "ReportError", "MANIFEST", "comfort_summary_markdown"]
 
@@ -76,12 +77,15 @@ def report_files(model: Model | None = None) -> tuple[str, ...]:
 
     Examples
     --------
-    >>> report_files()[:3]
-    ('table2.csv', 'table2.md', 'fig5_nose_tyre.png')
+    >>> report_files()[:4]
+    ('table2.csv', 'table2.md', 'mass.txt', 'fig5_nose_tyre.png')
     """
     subject = _Subject(model)
     paper = subject.paper
+    topo = subject.model.topology
     names = ["table2.csv", "table2.md"] if paper else ["frequencies.csv", "frequencies.md"]
+    if topo.structure_dofs:
+        names.append("mass.txt")
     if subject.model.topology.gears:
         names += [name for name, _, _ in _figures(subject.model, paper)]
     names += ["fig9_mode_shapes.png", "damped_modes.md", "poles.png", "transmissibility.png",
@@ -90,6 +94,11 @@ def report_files(model: Model | None = None) -> tuple[str, ...]:
         names += ["active_bode.png", "active_comparison.txt"]
     if paper:
         names += ["errata.md", "flexible_transmissibility.png", "nonlinear_gear.md", "nonlinear_gear.png"]
+    else:
+        if topo.has_beam:
+            names.append("flexible_transmissibility.png")
+        if topo.gears and topo.occupants:
+            names += ["nonlinear_gear.md", "nonlinear_gear.png"]
     return (*names, "index.md")
 
 
@@ -106,6 +115,8 @@ class _Writer:
     def __init__(self, out: Path, force: bool, planned=()):
         self.out = out
         self.subject: _Subject | None = None   # the model the sections report on (write_report)
+        self.dt: float | None = None           # the step of the linear time runs (None: 2 ms)
+        self.band = "auto"                     # the modes they keep (excitation.ride_band_plant)
         self.written: list[str] = []
         self.previous: set[str] = set()
         try:
@@ -292,7 +303,7 @@ def _section_free_vibration(w: _Writer) -> str:
     model = subject.model
     spec = paper_results()["free_vibration"]
     if not model.topology.gears:
-        return ""
+        raise SectionSkipped("no gear role: the free vibration starts from a tyre displacement")
     tyre = model.topology.gears[0].tyre
     amps = tuple(spec["initial_nose_tyre_displacement_m"])
     study = free_vibration_study(model, tyre, amps, duration=spec["duration_s"])
@@ -464,11 +475,21 @@ def _section_comfort(w: _Writer) -> str:
 
     subject = w.subject
     model = subject.model
+    if not model.topology.occupants:
+        raise SectionSkipped("no occupant role: comfort is the seat's ([occupants.<name>])")
+    if not model.topology.gears:
+        raise SectionSkipped("no gear role: comfort is from the runway under the tyres")
     w.figure("comfort_speed_sweep.png", speed_sweep_figure(model, speeds=np.linspace(2.0, 40.0, 12)))
     speed, duration = 10.0, 60.0
+    dt = w.dt or 2e-3
     profile = runway.iso8608("C", speed * (duration + 10.0), seed=3, spacing=0.02)
-    run = taxi(model, profile, speed, t=np.arange(0.0, duration, 2e-3))
-    seat = run.outputs[run.output_labels.index(f"{model.topology.occupant().seat}_ddot")]
+    run = taxi(model, profile, speed, t=np.arange(0.0, duration, dt), band=w.band)
+    seat_name = f"{model.topology.occupant().seat}_ddot"
+    seat = run.outputs[run.output_labels.index(seat_name)]
+    red = run.reduction
+    stepped = (f"Stepped at {dt * 1e3:g} ms by the exact modal first-order hold; "
+               + ("every mode kept." if red is None else
+                  f"{red.text()}; on the seat acceleration {red.error_of([seat_name]):.2g}."))
     ev = comfort.evaluate(run.time, seat, "Wk", settle=5.0)
     fig, axes = plt.subplots(2, 1, figsize=(9, 8.5), layout="constrained")
     ev.plot(ax=axes[0])
@@ -485,7 +506,7 @@ def _section_comfort(w: _Writer) -> str:
         f"running r.m.s. of the weighted seat acceleration (its maximum, the MTVV, "
         f"{ev.mtvv:.3g} m/s², is marked; MTVV/a_w = {ev.mtvv_ratio:.2f}) and the "
         f"one-third-octave spectrum, weighted and unweighted, against the Annex C levels "
-        f"(a_w = {ev.a_w:.3g} m/s², {ev.comfort}):", "",
+        f"(a_w = {ev.a_w:.3g} m/s², {ev.comfort}). {stepped}", "",
         "![ISO 2631 running r.m.s. and one-third-octave spectrum](comfort_iso2631.png)", ""])
 
 
@@ -566,11 +587,25 @@ def _section_active(w: _Writer) -> str:
     subject = w.subject
     model = subject.model
     if not model.actuators:
-        return ""
-    P = generalized_plant(model)
-    hinf = hinf_design(P)
-    cmp = compare(model, [skyhook_design(model), lqr_design(model), lqg_design(model),
-                          h2_design(P), hinf])
+        raise SectionSkipped("no gear actuator (an `actuator` on a gear's strut link)")
+    if not model.topology.occupants:
+        raise SectionSkipped("no occupant role: the designs weigh the seat acceleration")
+    built, failed, hinf = [], [], None
+    makers = [("skyhook", lambda: skyhook_design(model)), ("LQR", lambda: lqr_design(model)),
+              ("LQG", lambda: lqg_design(model)), ("H2", lambda: h2_design(generalized_plant(model))),
+              ("H-infinity", lambda: hinf_design(generalized_plant(model)))]
+    for label, make in makers:
+        try:
+            d = make()
+        except (ValueError, ModelError) as exc:   # a design that cannot be built on this model
+            failed.append(f"{label}: {' '.join(str(exc).split())}")
+            continue
+        built.append(d)
+        if label == "H-infinity":
+            hinf = d
+    if not built:
+        raise SectionSkipped("no active design could be built: " + "; ".join(failed))
+    cmp = compare(model, built)
     cplt = cmp.bode()
     w.figure("active_bode.png", cplt.figure)
     text = str(cmp)
@@ -582,11 +617,14 @@ def _section_active(w: _Writer) -> str:
         "## Active landing gear: passive against skyhook, LQR, LQG, H2 and H-infinity", "",
         f"The plant's gear actuator inputs `{', '.join(model.actuators)}` closed by three baseline designs "
         "(`aircraft_ss.active`) and by H2 and H-infinity designs on the generalized plant of "
-        f"`aircraft_ss.active.robust` (H-infinity gamma = {hinf.gamma:.4f}), "
+        "`aircraft_ss.active.robust`"
+        + (f" (H-infinity gamma = {hinf.gamma:.4f}), " if hinf is not None else ", ")
+        +
         "over a 1-cosine bump and an ISO 8608 class C runway at 10 m/s. "
         f"Seat `a_w` reduction on the class C run: {said}; strokes and forces beside them. "
         "The LQG, H2 and H-infinity designs measure fuselage accelerations at the gear mounts, "
         "gear strokes and the seat-floor acceleration only. Text: [active_comparison.txt](active_comparison.txt).",
+        *([""] + [f"Not built on this model: {', '.join(failed)}."] if failed else []),
         "",
         "```", text, "```", "",
         "Runway height to head acceleration, open loop against each closed loop (one line "
@@ -599,7 +637,7 @@ def _section_errata(w: _Writer) -> str:
     from .errata import errata_markdown
 
     if not subject.paper:
-        return ""
+        raise SectionSkipped("the errata are the reference paper's, for the paper model only")
     w.text("errata.md", errata_markdown())
     return "\n".join(["## Errata", "",
                       "Every correction to the printed paper, with the frequency table with and "
@@ -607,14 +645,14 @@ def _section_errata(w: _Writer) -> str:
 
 
 SECTIONS: list[Callable[[_Writer], str]] = [
-    _section_table2, _section_free_vibration, _section_modes, _section_poles,
+    _section_table2, _section_mass, _section_free_vibration, _section_modes, _section_poles,
     _section_transmissibility, _section_comfort, _section_active, _section_errata,
     _section_flexible, _section_nonlinear,
 ]
 
 
 def write_report(out, force: bool = False, progress: Callable[[str], None] | None = None, *,
-                 model: Model | None = None) -> Path:
+                 model: Model | None = None, dt: float | None = None, band="auto") -> Path:
     """Write the paper-reproduction report (or the report on another model) into a directory.
 
     Parameters
@@ -633,6 +671,14 @@ def write_report(out, force: bool = False, progress: Callable[[str], None] | Non
         roles (every occupant, its gears and actuators), without the
         comparisons with the paper; default the paper model and its
         reproduction.
+    dt : float, optional
+        Step (s) of the linear time runs (the comfort run); default 2 ms.
+    band : "auto", float or None, optional
+        The modes those runs keep (:func:`aircraft_ss.excitation.ride_band_plant`):
+        ``"auto"`` residualises the oscillatory modes above the larger of
+        80 Hz and ``1 / (10 dt)``; a frequency (Hz); None keeps every mode.
+        The index states what was used; a section that does not apply to
+        the model is listed there with the reason.
 
     Returns
     -------
@@ -656,28 +702,47 @@ def write_report(out, force: bool = False, progress: Callable[[str], None] | Non
         raise ValueError(f"model: the report needs the 'full' variant of a Model, got {model!r}")
     subject = _Subject(model)
     out = Path(out)
+    if dt is not None:
+        dt = float(dt)
+        if not dt > 0:
+            raise ValueError(f"dt must be > 0 s, got {dt!r}")
     w = _Writer(out, force, planned=report_files(model))
     w.subject = subject
+    w.dt, w.band = dt, band
+    skipped = []
     try:
         with matplotlib.rc_context({"figure.max_open_warning": 0}):
             parts = []
             for k, section in enumerate(SECTIONS, 1):
                 t0 = time.perf_counter()
-                part = section(w)
+                name = section.__name__.removeprefix("_section_").replace("_", " ")
+                try:
+                    part = section(w)
+                except SectionSkipped as why:
+                    skipped.append((name, str(why)))
+                    part = ""
                 if part:
                     parts.append(part)
                 if progress is not None:
-                    name = section.__name__.removeprefix("_section_").replace("_", " ")
-                    progress(f"[{k}/{len(SECTIONS)}] {name} ({time.perf_counter() - t0:.1f} s)")
+                    said = f"left out: {skipped[-1][1]}" if skipped and skipped[-1][0] == name \
+                        else f"{time.perf_counter() - t0:.1f} s"
+                    progress(f"[{k}/{len(SECTIONS)}] {name} ({said})")
     except BaseException:
         w.close(complete=False)   # a failed run still owns what it wrote: a rerun may replace it
         raise
+    band_said = {"auto": "modes above the larger of 80 Hz and 1/(10 dt) residualised where there are any",
+                 None: "every mode kept"}.get(band, f"modes above {band} Hz residualised") \
+        if isinstance(band, (str, type(None))) else f"modes above {band:g} Hz residualised"
+    settings = (f"Linear time runs at a step of {(dt or 2e-3) * 1e3:g} ms, {band_said} "
+                "(`--dt`, `--band`).")
+    left = ["## Sections left out", "", *[f"- {n}: {why}" for n, why in skipped], ""] if skipped else []
+    parts = [*parts, *left]
     if not subject.paper:
         d = subject.model.description
         index = "\n".join([
             f"# aircraft_ss: {d.title or d.name}", "",
             f"Everything below is computed by aircraft_ss {__version__} from the model "
-            f"description `{d.source}`; SI units, frequencies in Hz.", "", *parts])
+            f"description `{d.source}`; SI units, frequencies in Hz. {settings}", "", *parts])
         w.text("index.md", index)
         w.close()
         return out / "index.md"
@@ -686,7 +751,7 @@ def write_report(out, force: bool = False, progress: Callable[[str], None] | Non
         "Free vibration analysis of a discretized aircraft with an integrated biodynamic "
         "pilot model - modal approach (2020), doi:10.21595/vp.2020.21394. Everything "
         f"below is computed by aircraft_ss {__version__} from the model description "
-        "`aircraft_ss/data/paper.toml`; SI units, frequencies in Hz.", "", *parts])
+        f"`aircraft_ss/data/paper.toml`; SI units, frequencies in Hz. {settings}", "", *parts])
     w.text("index.md", index)
     w.close()
     return out / "index.md"

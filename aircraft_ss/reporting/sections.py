@@ -13,12 +13,34 @@ if TYPE_CHECKING:
     from .report import _Writer
 
 
+class SectionSkipped(Exception):
+    """A report section that does not apply to the model; its message says why (the index lists it)."""
+
+
+def _section_mass(w: _Writer) -> str:
+    """Mass, centre of gravity and inertias (a weight-and-balance check of the model file)."""
+    from ..model.massprops import mass_properties
+
+    model = w.subject.model
+    if not model.topology.structure_dofs:
+        raise SectionSkipped("no fuselage role ([fuselage] bounce/pitch/roll or beam)")
+    mp = mass_properties(model)
+    w.text("mass.txt", mp.text() + "\n")
+    return "\n".join(["## Mass, centre of gravity and inertias", "",
+                       "From the model's rigid-body motions and its mass matrix "
+                       "(`aircraft_ss.model.massprops`), every body counted; to check the file "
+                       "against the aircraft's weight-and-balance sheet. Text: [mass.txt](mass.txt).",
+                       "", "```", mp.text(), "```", ""])
+
+
 def _section_flexible(w: _Writer) -> str:
     from ..comfort.cabin import cabin_comfort_map, stiffness_sweep
     from ..model.shipped import flexible_model
 
     if not w.subject.paper:
-        return ""
+        if not w.subject.model.topology.has_beam:
+            raise SectionSkipped("the model has no beam fuselage ([fuselage] beam = ...)")
+        return _section_beam_model(w)
     model = flexible_model()
     modes = model.modes()
     rows = ["| mode | f (Hz) | name |", "|---|---|---|"]
@@ -57,6 +79,54 @@ def _section_flexible(w: _Writer) -> str:
         "![flexible transmissibility](flexible_transmissibility.png)", ""])
 
 
+def _section_beam_model(w: _Writer) -> str:
+    """The flexible-fuselage section on a user's beam model: its modes, seat a_w on two tracks."""
+    from ..comfort.randomrunway import two_track_rms
+
+    model = w.subject.model
+    modes = model.modes()
+    rows = ["| mode | f (Hz) | name |", "|---|---|---|"]
+    for j, (f, name) in enumerate(zip(modes.frequencies_hz, modes.names)):
+        if f < 40.0:
+            rows.append(f"| {j + 1} | {f:.2f} | {name} |")
+    w.figure("flexible_transmissibility.png", _beam_transmissibility_figure(model))
+    outs = tuple(o.seat + "_ddot" for o in model.topology.occupants)
+    table = []
+    if outs and len(model.topology.gears) == 3:
+        table = ["| speed (m/s) | " + " | ".join(o.name for o in model.topology.occupants) + " |",
+                 "|---|" + "---|" * len(outs)]
+        for V in (5.0, 10.0, 20.0, 30.0):
+            r = two_track_rms(model, "C", V, outputs=outs, coherence="isotropic", n_freq=1024)
+            table.append(f"| {V:g} | " + " | ".join(f"{r.weighted_rms[o]:.2f}" for o in outs) + " |")
+        table = ["Seat `a_w` (ISO 2631-1 `Wk`, m/s^2) over taxi speed, class C, two isotropic "
+                 "tracks:", "", *table, ""]
+    beam = next(b for b in model.description.beams if b.name == model.topology.fuselage["beam"])
+    return "\n".join([
+        "## Flexible fuselage", "",
+        f"The fuselage beam `{beam.name}` ({len(beam.stations) - 1} Euler-Bernoulli elements, "
+        f"{model.n} DOF in all). Modes below 40 Hz:", "", *rows, "", *table,
+        "Runway to each occupant's head at 10 m/s (one track):", "",
+        "![flexible transmissibility](flexible_transmissibility.png)", ""])
+
+
+def _beam_transmissibility_figure(model):
+    import matplotlib.pyplot as plt
+
+    from ..analysis.transmissibility import runway_to_head
+
+    omega = 2 * np.pi * np.geomspace(0.5, 40.0, 400)
+    fig, ax = plt.subplots(figsize=(8, 4))
+    for occ in model.topology.occupants:
+        T = runway_to_head(model, 10.0, omega, occupant=occ.name)
+        ax.loglog(omega / (2 * np.pi), np.abs(np.asarray(T.response.complex)).ravel(), label=occ.title)
+    ax.set_xlabel("frequency (Hz)")
+    ax.set_ylabel("|head acceleration / runway height| (1/s^2)")
+    ax.grid(True, which="both")
+    if model.topology.occupants:
+        ax.legend()
+    return fig
+
+
 def _section_nonlinear(w: _Writer) -> str:
     """Landings at 1, 2 and 3 m/s on the nonlinear gear, and where the linear model stops being valid."""
     import matplotlib.pyplot as plt
@@ -67,9 +137,11 @@ def _section_nonlinear(w: _Writer) -> str:
     from ..nonlinear.scenarios import landing_run
     from ..nonlinear.validity import compare_bumps, compare_landings
 
-    if not w.subject.paper:
-        return ""
     model = w.subject.model
+    if not model.topology.gears:
+        raise SectionSkipped("no gear role (a tyre link and a strut, [gears.<name>])")
+    if not model.topology.occupants:
+        raise SectionSkipped("no occupant role: the landings report the pilot station")
     plant = GroundPlant(model)
     dt = 1e-3   # ETDRK4: the linear plant stepped exactly; peaks within 1e-3 of a 0.25 ms run
     runs = [landing_run(plant, vs, duration=0.6, dt=dt) for vs in (1.0, 2.0, 3.0)]
@@ -98,8 +170,11 @@ def _section_nonlinear(w: _Writer) -> str:
         return (f"they part by more than {100 * c.tolerance:g} % at " + ", ".join(parts)
                 + f", and agree within it at the others of {', '.join(f'{a:g}' for a in c.amplitude)} {unit}")
 
-    active = _nonlinear_active(plant)
-    speed = _nonlinear_speed(plant)
+    active = _nonlinear_active(plant) if model.actuators else {
+        "caption": "No gear actuator (no `actuator` on a strut link): no active gear on the nonlinear plant.",
+        "rows": []}
+    speed = _nonlinear_speed(plant) if w.subject.paper else {
+        "caption": "(The integrators' speed is measured on the paper model's report only.)", "rows": []}
     w.text("nonlinear_gear.md", "\n".join([
         "# Nonlinear gear: landings and the limits of the linear model", "",
         "Landings (lift equal to weight, gear extended, tyres unloaded at touchdown):", "", *rows, "",
@@ -187,7 +262,18 @@ def _nonlinear_active(plant) -> dict:
     model = plant.model
     speed, duration, seed, limits = 10.0, 6.0, 8608, ActuatorLimits()
     rough = runway.iso8608("C", speed * duration + 40.0, seed=seed)
-    designs = [active.skyhook_design(model), active.lqr_design(model), active.lqg_design(model)]
+    from ..exceptions import ModelError
+
+    designs, failed = [], []
+    for label, make in (("skyhook", active.skyhook_design), ("LQR", active.lqr_design),
+                        ("LQG", active.lqg_design)):
+        try:
+            designs.append(make(model))
+        except (ValueError, ModelError) as exc:   # a design that cannot be built on this model
+            failed.append(f"{label}: {' '.join(str(exc).split())}")
+    if not designs:
+        return {"caption": "No active design could be built on this model: " + "; ".join(failed) + ".",
+                "rows": []}
     cmp = compare_nonlinear(plant, designs, rough, speed, duration, limits=limits, method="waveform")
     rows = ["| design | seat a_w nonlinear (m/s^2) | reduction | linear prediction (m/s^2) | reduction "
             "| peak force (kN) | saturated (share of time) |", "|---|---:|---:|---:|---:|---:|---:|"]
@@ -204,7 +290,7 @@ def _nonlinear_active(plant) -> dict:
                f"{speed:g} m/s, {duration:g} s, seed {seed}, actuators saturating at "
                f"{limits.force / 1e3:g} kN with a {limits.lag * 1e3:g} ms lag; the linear prediction is the "
                "linear closed loop without limits; the waveform method at 1 ms. Seat `a_w` after 2 s "
-               "settling:")
+               "settling" + (f" (not built on this model: {'; '.join(failed)})" if failed else "") + ":")
     return {"caption": caption, "rows": rows}
 
 

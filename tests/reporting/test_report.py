@@ -10,7 +10,7 @@ FILES = ["index.md", "table2.md", "table2.csv", "fig5_nose_tyre.png", "fig6_fuse
          "damped_modes.md", "errata.md", "transmissibility.png", "comfort_speed_sweep.png",
          "active_bode.png", "active_comparison.txt", "runway_to_head_poles.png",
          "comfort_iso2631.png", "flexible_transmissibility.png", "nonlinear_gear.md",
-         "nonlinear_gear.png", MANIFEST]
+         "nonlinear_gear.png", "mass.txt", MANIFEST]
 
 
 @pytest.fixture(scope="module")
