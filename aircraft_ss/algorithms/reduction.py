@@ -319,7 +319,18 @@ class Residualised:
     errors: dict = None
 
     def error_of(self, outputs) -> float:
-        """Largest relative error (-) over some outputs (names of the system's outputs)."""
+        """Largest relative error (-) over some outputs.
+
+        Parameters
+        ----------
+        outputs : sequence of str
+            Names of the system's outputs.
+
+        Returns
+        -------
+        float
+            The largest of their relative errors (-); 0 for none.
+        """
         return max((self.errors or {}).get(o, 0.0) for o in outputs) if outputs else 0.0
 
     def text(self) -> str:
