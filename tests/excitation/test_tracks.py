@@ -50,10 +50,12 @@ def test_independent_tracks_excite_roll_and_isotropic_lies_between(model):
     assert ind.rms[ROLL] > 0.1
     assert ind.rms[ROLL] > iso.rms[ROLL] > same.rms[ROLL]
     assert ind.a_w < iso.a_w < same.a_w
-    # the output spectrum is linear in the coherence: a mixture of the two extremes
-    rho = iso.rho
+    # the output spectrum is linear in the coherence: with one coherence c for every pair
+    # of lines it is the mixture c * identical + (1 - c) * independent
+    c = 0.3
+    mix = two_track_rms(model, "C", 10.0, outputs=outs, coherence=lambda n: c * np.ones_like(n))
     for o in outs:
-        assert np.allclose(iso.psd[o], rho * same.psd[o] + (1 - rho) * ind.psd[o],
+        assert np.allclose(mix.psd[o], c * same.psd[o] + (1 - c) * ind.psd[o],
                            rtol=1e-9, atol=1e-12 * same.psd[SEAT].max())
 
 
@@ -76,10 +78,15 @@ def test_profiles_have_the_coherence():
 
 @pytest.mark.parametrize("coherence", ["independent", "isotropic"])
 def test_spectral_matches_two_track_simulation(model, coherence):
+    # one surface sampled at each tyre's lateral offset (the nose on the centre line), as
+    # the spectral computation has it
+    from aircraft_ss.excitation import runway_geometry
+    from aircraft_ss.excitation.tracks import surface_profiles
+
     V, T = 10.0, 200.0
-    left, right = two_track_profiles("C", V * T, 3.0, seed=7, spacing=0.01,
-                                     band=(0.5 / V, 80.0 / V), coherence=coherence)
-    run = taxi(model, (left, right), V, tracks=2)
+    lines = surface_profiles("C", V * T, runway_geometry(model).z, seed=7, spacing=0.01,
+                             band=(0.5 / V, 80.0 / V), coherence=coherence)
+    run = taxi(model, lines, V, tracks=3)
     labels = list(run.output_labels)
     seat, roll = (np.asarray(run.outputs[labels.index(o)]) for o in (SEAT, ROLL))
     keep = run.time >= 10.0
