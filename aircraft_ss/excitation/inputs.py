@@ -295,10 +295,11 @@ def runway_frequency_response(model: Model, omega, speed, tracks=1) -> control.F
         Frequencies (rad/s), >= 0; sorted.
     speed : float
         Ground speed (m/s), > 0.
-    tracks : {1, 2}, optional
-        One track (input ``"r"``: every tyre on the same profile) or two
+    tracks : {1, 2, 3}, optional
+        One track (input ``"r"``: every tyre on the same profile), two
         (inputs ``"r_left"``, ``"r_right"``: each main tyre on its own track,
-        the nose tyre on their mean).
+        the nose tyre on their mean), or three (``"r_<input>"``: a line of
+        the surface per tyre, see :func:`aircraft_ss.excitation.tracks.surface_profiles`).
 
     Returns
     -------
@@ -356,8 +357,9 @@ def delayed_runway_response(sys, geometry: RunwayGeometry, omega, speed, tracks=
         Frequencies (rad/s), >= 0; sorted, as python-control does.
     speed : float
         Ground speed (m/s), > 0.
-    tracks : {1, 2}, optional
-        One runway track, or two (left, right).
+    tracks : {1, 2, 3}, optional
+        One runway track, two (left, right; the nose on their mean), or a
+        line per tyre.
     name : str, optional
         System name of the result (default ``sys.name``).
 
@@ -426,7 +428,7 @@ def runway_system(model: Model, speed, pade_order=6, tracks=1) -> control.StateS
         Ground speed (m/s), > 0.
     pade_order : int, optional
         Order of each Pade delay (numerator and denominator), 1-10; default 6.
-    tracks : {1, 2}, optional
+    tracks : {1, 2, 3}, optional
         As for :func:`runway_frequency_response` (inputs ``"r"`` or
         ``"r_left"``, ``"r_right"``).
 
@@ -635,9 +637,12 @@ def taxi(model: Model, profile, speed, t=None, tracks=1, extend=False, band="aut
         last tyre does; without it a ``UserWarning`` says when the trailing
         tyres would meet only flat runway), in steps of ``spacing / speed`` subdivided to give at
         least 20 steps per period of the fastest oscillatory mode.
-    tracks : {1, 2}, optional
-        One track, or two (each main tyre on its own track, the nose tyre on
-        their mean).
+    tracks : {1, 2, 3}, optional
+        One track, two (each main tyre on its own track, the nose tyre on
+        their mean), or three: ``profile`` a line of the surface per tyre,
+        in the order of ``runway_geometry(model).inputs``
+        (:func:`aircraft_ss.excitation.tracks.surface_profiles` at
+        ``runway_geometry(model).z``: the nose on the centre line).
     extend : bool, optional
         Allow a run longer than the profile: beyond its end the runway is flat
         at the last height. Default False (a longer run is an error).

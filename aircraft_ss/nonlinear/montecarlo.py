@@ -127,7 +127,7 @@ def monte_carlo(plant: GroundPlant, profiles, speed, duration=None, dt=1e-3, tra
         Run length (s); default as :func:`taxi_runs`.
     dt : float, optional
         Step (s); default 1 ms.
-    tracks : {1, 2}, optional
+    tracks : {1, 2, 3}, optional
     batch : int, optional
         Runs integrated together (vectorised) per task; default 16.
     executor : concurrent.futures.Executor, optional

@@ -144,7 +144,7 @@ def runway_inputs(plant: GroundPlant, profile, distance, speed, tracks=1):
         Distance of the leading tyre from the profile's start (m).
     speed : array_like, shape (T,) or float
         Ground speed (m/s) at those instants.
-    tracks : {1, 2}, optional
+    tracks : {1, 2, 3}, optional
 
     Returns
     -------
@@ -190,7 +190,7 @@ def taxi_runs(plant: GroundPlant, profiles, speed, duration=None, dt=1e-3, track
         integrates it exactly and agrees with a tight ``solve_ivp`` run to
         2e-5 of the strut-load peak at 1 ms on ISO 8608 class C; RK4 at 1 ms
         (``h |lambda| = 2.5``) is stable but agrees only to about 1e-2.
-    tracks : {1, 2}, optional
+    tracks : {1, 2, 3}, optional
     engine : {"auto", "numpy", "numba"}, optional
         As for :func:`integrate`.
     method : {"etdrk4", "rk4", "waveform"}, optional
@@ -238,7 +238,7 @@ def taxi_run(plant: GroundPlant, profile, speed, duration=None, dt=1e-3, tracks=
         Run length (s); default until the last tyre passes the profile's end.
     dt : float, optional
         Step (s); default 1 ms.
-    tracks : {1, 2}, optional
+    tracks : {1, 2, 3}, optional
         Number of runway tracks (-).
     method : {"etdrk4", "rk4", "waveform"}, optional
         Integration method (:func:`integrate`).
@@ -278,7 +278,7 @@ def takeoff_run(plant: GroundPlant, profile, liftoff_speed, acceleration, start_
         Speed at the start (m/s), >= 0; default 0 (from rest).
     dt : float, optional
         Step (s); default 1 ms.
-    tracks : {1, 2}, optional
+    tracks : {1, 2, 3}, optional
     method : {"etdrk4", "rk4", "waveform"}, optional
         Integration method (:func:`integrate`).
 
@@ -333,7 +333,7 @@ def taxi_reference(plant: GroundPlant, profile, speed, t, tracks=1, rtol=1e-8, a
         Ground speed (m/s).
     t : array_like
         Output times (s), from 0.
-    tracks : {1, 2}, optional
+    tracks : {1, 2, 3}, optional
     rtol, atol : float, optional
         Tolerances of ``solve_ivp`` (-, and m or m/s).
 

@@ -331,7 +331,7 @@ def test_bad_speed(model, speed):
         taxi(model, runway.sine(0.01, 5.0, 20.0), speed)
 
 
-@pytest.mark.parametrize("tracks", [0, 3, True, "1"])
+@pytest.mark.parametrize("tracks", [0, 4, True, "1"])
 def test_bad_tracks(model, tracks):
     with pytest.raises(ValueError, match="tracks"):
         runway_frequency_response(model, [1.0], 10.0, tracks=tracks)

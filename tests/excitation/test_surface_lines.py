@@ -41,3 +41,14 @@ def test_identical_lines_in_a_taxi_are_the_one_track_run():
     three = taxi(model, lines, 10.0, t=t, tracks=3)
     one = taxi(model, lines[0], 10.0, t=t)
     np.testing.assert_allclose(three.outputs, one.outputs, rtol=1e-9, atol=1e-12)
+
+
+def test_the_nonlinear_taxi_runs_on_the_lines():
+    from aircraft_ss.nonlinear import GroundPlant, taxi_run
+
+    model = paper_model()
+    plant = GroundPlant(model)
+    same = surface_profiles("C", 100.0, runway_geometry(model).z, seed=1, coherence="identical")
+    a = taxi_run(plant, same, 10.0, duration=2.0, tracks=3)
+    b = taxi_run(plant, same[0], 10.0, duration=2.0)
+    np.testing.assert_allclose(a.seat_acceleration, b.seat_acceleration, atol=1e-9)
