@@ -308,7 +308,8 @@ def test_cli_report_on_a_model_file(path, tmp_path, capsys):
         if line.startswith("![") or line.startswith("Files:"):
             for name in re.findall(r"\]\(([^)]+)\)", line):
                 assert (out / name).stat().st_size > 50, name
-    assert "Table 2" not in index and "errata" not in index.lower()
+    assert "Table 2" not in index and "## Errata" not in index and "errata.md" not in index
+    assert "- errata: the errata are the reference paper's" in index  # left out, and why
     assert "nan" not in (out / "active_comparison.txt").read_text()
     if len(model.topology.occupants) > 1:
         assert "| passenger | C | 10 |" in index
