@@ -48,6 +48,7 @@ _EXPORTS = {
     'skyhook_design': '.designs',
     'lqr_design': '.designs',
     'lqg_design': '.designs',
+    'as_design': '.designs',
     'Actuator': '.implementation',
     'Rolloff': '.implementation',
     'Load': '.implementation',

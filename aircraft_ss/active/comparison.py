@@ -21,11 +21,11 @@ from .._limits import check_step, fastest_mode
 from ..algorithms.fastresponse import modal_forced_response
 from ..algorithms.signals import subsystem
 from ..comfort.iso2631 import evaluate as _comfort_evaluate
-from ..excitation.inputs import delayed_runway_response, runway_geometry
+from ..excitation.inputs import delayed_runway_response, ride_band_plant, runway_geometry
 from ..model.core import Model
 from ..model.statespace import output_groups
 from ..results import Result
-from .designs import ActiveDesign, passive_design
+from .designs import ActiveDesign, as_design, passive_design
 from .plant import ActivePlant, active_plant, role_outputs
 from .runs import Run, default_runs
 
@@ -54,8 +54,8 @@ def _rms(y):
     return float(np.sqrt(np.mean(np.square(y))))
 
 
-def _simulate(design: ActiveDesign, run: Run) -> control.TimeResponseData:
-    cl = design.closed_loop
+def _simulate(design: ActiveDesign, run: Run, cl=None) -> control.TimeResponseData:
+    cl = design.closed_loop if cl is None else cl
     U = np.zeros((cl.ninputs, run.time.size))
     for k, g in enumerate(run.ground_inputs):
         U[cl.input_labels.index(g)] = run.inputs[k]
@@ -463,14 +463,8 @@ def comparison_result_plot(result, run=None, signal=None, *, ax=None, fig=None):
     return control_plot([lines], [[ax]], ax.figure, legend)
 
 
-def _unwrap_design(d):
-    """The :class:`ActiveDesign` of an H2/H-infinity design (``aircraft_ss.active.robust``)."""
-    inner = getattr(d, "design", None)
-    return inner if isinstance(inner, ActiveDesign) else d
-
-
 def compare(model: Model, designs, runs: Sequence[Run] | None = None, *,
-            occupant: str | None = None) -> ComparisonResult:
+            occupant: str | None = None, band="auto") -> ComparisonResult:
     r"""Compare the passive plant against active designs over taxi runs.
 
     Parameters
@@ -479,10 +473,11 @@ def compare(model: Model, designs, runs: Sequence[Run] | None = None, *,
         The model every design was built for.
     designs : ActiveDesign, sequence of ActiveDesign or mapping name -> ActiveDesign
         The designs; the passive plant (:func:`passive_design`) is added as
-        ``"passive"``. An H2 or H-infinity design of :mod:`aircraft_ss.active.robust`
-        (:func:`~aircraft_ss.active.robust.h2_design`,
-        :func:`~aircraft_ss.active.robust.hinf_design` on a generalized plant of the
-        active gear) stands for its ``.design``.
+        ``"passive"``. Any kind :func:`~aircraft_ss.active.designs.as_design`
+        takes: skyhook, LQR, LQG, an H2 or H-infinity design of
+        :mod:`aircraft_ss.active.robust` (its ``.design``), or a user
+        controller (a python-control LTI system from plant outputs to the
+        actuators).
     runs : sequence of Run, optional
         Default :func:`default_runs` (a 50 mm x 6 m 1-cosine bump and an
         ISO 8608 class C runway, 30 s, both at 10 m/s) at a 2 ms step, halved
@@ -490,6 +485,12 @@ def compare(model: Model, designs, runs: Sequence[Run] | None = None, *,
     occupant : str, optional
         The occupant (:attr:`Model.topology`) whose seat and head give
         ``seat_a_w`` and ``head_rms``; default the first declared.
+    band : "auto", float or None, optional
+        The closed-loop modes the runs keep
+        (:func:`aircraft_ss.excitation.ride_band_plant`): by default the
+        oscillatory ones above the larger of 80 Hz and what a run's step
+        resolves are residualised (a beam fuselage's element modes); None
+        keeps every mode.
 
     Returns
     -------
@@ -532,20 +533,21 @@ def compare(model: Model, designs, runs: Sequence[Run] | None = None, *,
     """
     if not isinstance(model, Model):
         raise ValueError(f"model: expected an aircraft_ss Model, got {type(model).__name__}")
-    designs = _unwrap_design(designs)
-    if isinstance(designs, ActiveDesign):
+    if isinstance(designs, ActiveDesign) or hasattr(designs, "generalized_plant") \
+            or isinstance(designs, control.LTI):
         designs = [designs]
     if isinstance(designs, Mapping):
-        items = [(k, _unwrap_design(d)) for k, d in designs.items()]
+        items = [(k, as_design(d, model)) for k, d in designs.items()]
     elif isinstance(designs, (str, bytes)) or not isinstance(designs, Iterable):
         raise ValueError(f"designs: expected an ActiveDesign, a sequence of them or a mapping "
                          f"name -> ActiveDesign, got {designs!r}")
     else:
         items = []
         for d in designs:
-            d = _unwrap_design(d)
-            if not isinstance(d, ActiveDesign):
-                raise ValueError(f"designs: expected ActiveDesign entries, got {type(d).__name__}")
+            if not (isinstance(d, (ActiveDesign, control.LTI)) or hasattr(d, "generalized_plant")):
+                raise ValueError(f"designs: expected ActiveDesign entries (or H2/H-infinity designs, "
+                                 f"LTI controllers), got {type(d).__name__}")
+            d = as_design(d, model)
             items.append((d.name, d))
     out = {}
     for key, d in items:
@@ -561,7 +563,10 @@ def compare(model: Model, designs, runs: Sequence[Run] | None = None, *,
         out[key] = d
     plant = active_plant(model)
     designs = {"passive": passive_design(plant), **out}
-    omega_max = max(fastest_mode(d.closed_loop.A) for d in designs.values() if not d.dt)
+    def loop(d, dt):
+        return ride_band_plant(model, d.closed_loop, dt, band)[0] if band is not None else d.closed_loop
+
+    omega_max = max(fastest_mode(loop(d, None).A) for d in designs.values() if not d.dt)
     if runs is None:
         # 2 ms, or the power-of-two fraction of it that gives the fastest closed-loop
         # mode at least 10 steps per period (python-control users rerun with finer runs)
@@ -582,12 +587,17 @@ def compare(model: Model, designs, runs: Sequence[Run] | None = None, *,
         raise ValueError("runs: run names must be unique")
     occ = model.topology.occupant(occupant).name if (
         model.topology.occupants or occupant is not None) else None
+    loops = {}
     for r in runs:
-        check_step(float(r.time[1] - r.time[0]), omega_max, f"runs: run {r.name!r}", stacklevel=3)
+        dt = float(r.time[1] - r.time[0])
+        for k, d in designs.items():
+            loops[r.name, k] = loop(d, dt)
+        check_step(dt, max(fastest_mode(loops[r.name, k].A) for k in designs),
+                   f"runs: run {r.name!r}", stacklevel=3)
     metrics, responses = {}, {}
     for r in runs:
         for k, d in designs.items():
-            resp = _simulate(d, r)
+            resp = _simulate(d, r, loops[r.name, k])
             responses[r.name, k] = resp
             metrics[r.name, k] = _metrics(resp, d.plant, occ)
     return ComparisonResult(designs, runs, metrics, responses, occ)

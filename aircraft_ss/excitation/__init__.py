@@ -6,6 +6,8 @@ from .._deprecation import lazy_module
 
 _EXPORTS = {
     'RunwayGeometry': '.inputs',
+    'ISO2631_F_MAX': '.inputs',
+    'ride_band_plant': '.inputs',
     'delayed_runway_response': '.inputs',
     'landing_impact': '.inputs',
     'runway_frequency_response': '.inputs',
@@ -30,6 +32,7 @@ _EXPORTS = {
     'isotropic_coherence': '.tracks',
     'track_coherence': '.tracks',
     'two_track_profiles': '.tracks',
+    'surface_profiles': '.tracks',
 }
 
 __all__ = list(_EXPORTS)

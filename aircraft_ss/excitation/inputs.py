@@ -43,6 +43,8 @@ if TYPE_CHECKING:
 
 __all__ = [
     "RunwayGeometry",
+    "ISO2631_F_MAX",
+    "ride_band_plant",
     "delayed_runway_response",
     "landing_impact",
     "runway_frequency_response",
@@ -69,7 +71,8 @@ class RunwayGeometry(Result):
     inputs : tuple of str
         The model's runway inputs (``"r_n", "r_l", "r_r"``).
     points : tuple of str
-        Fuselage point each tyre hangs from.
+        Fuselage point each tyre hangs from (the bounce body or the beam node
+        DOF for a strut attached to one).
     x : ndarray
         Longitudinal position of each tyre (m, aft of the centre of gravity).
     z : ndarray
@@ -119,22 +122,25 @@ class RunwayGeometry(Result):
 
         Parameters
         ----------
-        tracks : {1, 2}
-            Number of runway tracks.
+        tracks : {1, 2, 3}
+            Number of runway tracks (3: one line per tyre).
 
         Returns
         -------
         list of str
-            ``["r"]`` or ``["r_left", "r_right"]``.
+            ``["r"]``, ``["r_left", "r_right"]``, or ``"r_<input>"`` per tyre.
         """
-        return ["r"] if _tracks(tracks) == 1 else ["r_left", "r_right"]
+        ntr = _tracks(tracks)
+        if ntr == 3:
+            return [f"r_{name}" for name in self.inputs]
+        return ["r"] if ntr == 1 else ["r_left", "r_right"]
 
     def track_weights(self, tracks) -> np.ndarray:
         """Share of each track in each tyre's input.
 
         Parameters
         ----------
-        tracks : {1, 2}
+        tracks : {1, 2, 3}
             Number of runway tracks.
 
         Returns
@@ -142,9 +148,22 @@ class RunwayGeometry(Result):
         ndarray, shape (n_inputs, tracks)
             One track: all ones. Two tracks: ``[1, 0]`` for a tyre left of
             the centre line, ``[0, 1]`` right of it, ``[0.5, 0.5]`` on it (-).
+            Three: one line of the surface per tyre (the identity; the
+            lines at the tyres' offsets, :func:`aircraft_ss.excitation.tracks.surface_profiles`).
+
+        Raises
+        ------
+        ModelError
+            For three tracks on a model without three runway inputs.
         """
-        if _tracks(tracks) == 1:
+        ntr = _tracks(tracks)
+        if ntr == 1:
             return np.ones((len(self.inputs), 1))
+        if ntr == 3:
+            if len(self.inputs) != 3:
+                raise ModelError(f"tracks=3 is one line per tyre; the model has {len(self.inputs)} "
+                                 "runway inputs: give one profile per input with tracks=len(inputs)")
+            return np.eye(3)
         side = np.sign(np.round(self.z, 12))
         return np.column_stack([np.where(side > 0, 1.0, np.where(side < 0, 0.0, 0.5)),
                                 np.where(side < 0, 1.0, np.where(side > 0, 0.0, 0.5))])
@@ -245,6 +264,13 @@ def runway_geometry(model: Model) -> RunwayGeometry:
     points, xs, zs = [], [], []
     for name in inputs:
         gear = gears[name]
+        if gear.node is not None:  # a strut on a beam node: the node's station, on the centre line
+            bm = next(b for b in model.description.beams if b.name == beam)
+            station = bm.stations[bm.w.index(gear.node)]
+            points.append(gear.node)
+            xs.append(model.description.parameters[station].value)
+            zs.append(0.0)
+            continue
         if gear.point is None:
             points.append(topo.fuselage["bounce"])
             xs.append(0.0)
@@ -268,8 +294,8 @@ def runway_geometry(model: Model) -> RunwayGeometry:
 
 
 def _tracks(tracks) -> int:
-    if tracks not in (1, 2) or isinstance(tracks, bool):
-        raise ValueError(f"tracks must be 1 or 2, got {tracks!r}")
+    if tracks not in (1, 2, 3) or isinstance(tracks, bool):
+        raise ValueError(f"tracks must be 1, 2 or 3 (one line per tyre), got {tracks!r}")
     return int(tracks)
 
 
@@ -299,10 +325,11 @@ def runway_frequency_response(model: Model, omega, speed, tracks=1) -> control.F
         Frequencies (rad/s), >= 0; sorted.
     speed : float
         Ground speed (m/s), > 0.
-    tracks : {1, 2}, optional
-        One track (input ``"r"``: every tyre on the same profile) or two
+    tracks : {1, 2, 3}, optional
+        One track (input ``"r"``: every tyre on the same profile), two
         (inputs ``"r_left"``, ``"r_right"``: each main tyre on its own track,
-        the nose tyre on their mean).
+        the nose tyre on their mean), or three (``"r_<input>"``: a line of
+        the surface per tyre, see :func:`aircraft_ss.excitation.tracks.surface_profiles`).
 
     Returns
     -------
@@ -360,8 +387,9 @@ def delayed_runway_response(sys, geometry: RunwayGeometry, omega, speed, tracks=
         Frequencies (rad/s), >= 0; sorted, as python-control does.
     speed : float
         Ground speed (m/s), > 0.
-    tracks : {1, 2}, optional
-        One runway track, or two (left, right).
+    tracks : {1, 2, 3}, optional
+        One runway track, two (left, right; the nose on their mean), or a
+        line per tyre.
     name : str, optional
         System name of the result (default ``sys.name``).
 
@@ -430,7 +458,7 @@ def runway_system(model: Model, speed, pade_order=6, tracks=1) -> control.StateS
         Ground speed (m/s), > 0.
     pade_order : int, optional
         Order of each Pade delay (numerator and denominator), 1-10; default 6.
-    tracks : {1, 2}, optional
+    tracks : {1, 2, 3}, optional
         As for :func:`runway_frequency_response` (inputs ``"r"`` or
         ``"r_left"``, ``"r_right"``).
 
@@ -548,7 +576,80 @@ def _warn_unseen(profiles, geometry) -> None:
             return
 
 
-def taxi(model: Model, profile, speed, t=None, tracks=1, extend=False) -> control.TimeResponseData:
+#: Upper end of the frequency range of ISO 2631-1:1997 for health, comfort and perception
+#: (0.5 to 80 Hz, clause 1): the modes a ride run must resolve at least up to here.
+ISO2631_F_MAX = 80.0
+
+
+def ride_band_plant(model: Model, plant: control.StateSpace, dt=None, band="auto"):
+    """The plant a time run steps: modes above the ride band residualised, chosen and stated.
+
+    Parameters
+    ----------
+    model : Model
+        The model (for the names of its modes in messages).
+    plant : control.StateSpace
+        Its plant (or a part of it), stepped exactly by the modal first-order hold.
+    dt : float, optional
+        The run's step (s); None for a default grid.
+    band : "auto", float or None, optional
+        ``"auto"``: keep every mode up to the larger of 80 Hz (the top of
+        ISO 2631-1's range) and the fastest mode the step resolves with 10
+        steps per period (``1 / (10 dt)``), residualise the oscillatory modes
+        above (none for a model without such modes: the plant as it is); the
+        error is measured up to half that frequency. A float: keep
+        the modes up to that frequency (Hz). None: keep every mode.
+
+    Returns
+    -------
+    plant : control.StateSpace
+        The plant to step (names kept).
+    reduction : aircraft_ss.algorithms.reduction.Residualised or None
+        What was residualised and the error it makes in the kept band; None
+        if nothing was.
+
+    Raises
+    ------
+    ValueError
+        If the step aliases a kept mode; the message names the mode (from
+        ``model.modes()``) and says to lower the step or the band.
+
+    Examples
+    --------
+    >>> from aircraft_ss import paper_model
+    >>> m = paper_model()
+    >>> plant, red = ride_band_plant(m, m.to_statespace(), dt=2e-3)
+    >>> red is None     # every mode of the paper model is below 80 Hz
+    True
+    """
+    from ..algorithms.reduction import modal_residualisation
+
+    if band == "auto":
+        f_keep = ISO2631_F_MAX if dt is None else max(ISO2631_F_MAX, 1.0 / (10.0 * dt))
+    elif band is None:
+        f_keep = None
+    else:
+        f_keep = positive("band", band, "Hz")
+    red = None
+    if f_keep is not None:
+        if fastest_mode(plant.A) / (2 * np.pi) > f_keep:
+            red = modal_residualisation(plant, f_keep, band=(0.1, f_keep / 2))
+            plant = red.system
+    if dt is not None:
+        try:
+            check_step(dt, fastest_mode(plant.A), "t", stacklevel=4)
+        except ValueError as exc:
+            f = fastest_mode(plant.A) / (2 * np.pi)
+            modes = model.modes()
+            j = int(np.argmin(np.abs(np.asarray(modes.frequencies_hz) - f)))
+            name = modes.names[j] if getattr(modes, "names", None) else f"mode {j + 1}"
+            raise ValueError(f"{exc}; the mode is {name!r} ({modes.frequencies_hz[j]:.4g} Hz); an "
+                             f"exact step needs no limit but the samples would alias it: lower "
+                             f"the step, or give band=<Hz> below it to residualise it") from None
+    return plant, red
+
+
+def taxi(model: Model, profile, speed, t=None, tracks=1, extend=False, band="auto") -> control.TimeResponseData:
     """Time response to taxiing over a runway profile, each tyre exactly delayed.
 
     Parameters
@@ -566,19 +667,30 @@ def taxi(model: Model, profile, speed, t=None, tracks=1, extend=False) -> contro
         last tyre does; without it a ``UserWarning`` says when the trailing
         tyres would meet only flat runway), in steps of ``spacing / speed`` subdivided to give at
         least 20 steps per period of the fastest oscillatory mode.
-    tracks : {1, 2}, optional
-        One track, or two (each main tyre on its own track, the nose tyre on
-        their mean).
+    tracks : {1, 2, 3}, optional
+        One track, two (each main tyre on its own track, the nose tyre on
+        their mean), or three: ``profile`` a line of the surface per tyre,
+        in the order of ``runway_geometry(model).inputs``
+        (:func:`aircraft_ss.excitation.tracks.surface_profiles` at
+        ``runway_geometry(model).z``: the nose on the centre line).
     extend : bool, optional
         Allow a run longer than the profile: beyond its end the runway is flat
         at the last height. Default False (a longer run is an error).
+    band : "auto", float or None, optional
+        Modes above the ride band (:func:`ride_band_plant`): by default those
+        above 80 Hz and above what the step resolves are residualised (a
+        beam fuselage's high element modes), with the error stated in
+        ``.reduction``; a float keeps the modes up to it (Hz); None keeps
+        every mode.
 
     Returns
     -------
     control.TimeResponseData
         ``.time`` (s); ``.outputs`` named as the plant's outputs; ``.inputs``
         the runway height under each tyre (``r_n, r_l, r_r``, m); the plant
-        starts at rest at its static equilibrium (``x = 0``).
+        starts at rest at its static equilibrium (``x = 0``); ``.reduction``
+        the :class:`~aircraft_ss.algorithms.reduction.Residualised` of the
+        modes left out, or None.
 
     Raises
     ------
@@ -626,10 +738,9 @@ def taxi(model: Model, profile, speed, t=None, tracks=1, extend=False) -> contro
     """
     extend = flag("extend", extend)
     given = t is not None
-    plant, t, U = _taxi_setup(model, profile, speed, t, tracks, extend)
+    plant, t, U, red = _taxi_setup(model, profile, speed, t, tracks, extend, band)
     if given:
         dt = float(t[1] - t[0])
-        check_step(dt, fastest_mode(plant.A), "t")
         profiles = list(profile) if isinstance(profile, (tuple, list)) else [profile]
         spacing = min(p.spacing for p in profiles)
         V = float(speed)
@@ -639,7 +750,9 @@ def taxi(model: Model, profile, speed, t=None, tracks=1, extend=False) -> contro
                 f"profile spacing ({spacing:.3g} m): the runway between samples is skipped and the "
                 f"result is approximate; use t=None (the default grid) or a step of at most "
                 f"{spacing / V:.3g} s", RuntimeWarning, stacklevel=2)
-    return modal_forced_response(plant, t, U)
+    res = modal_forced_response(plant, t, U)
+    res.reduction = red
+    return res
 
 
 def taxi_inputs(model: Model, profile, speed, t=None, tracks=1, extend=False):
@@ -671,20 +784,22 @@ def taxi_inputs(model: Model, profile, speed, t=None, tracks=1, extend=False):
            [0.  , 0.  , 0.  , 0.01]])
     """
     extend = flag("extend", extend)
-    _, t, U = _taxi_setup(model, profile, speed, t, tracks, extend)
+    _, t, U, _ = _taxi_setup(model, profile, speed, t, tracks, extend, band=False)
     return t, U
 
 
-def _taxi_setup(model, profile, speed, t, tracks, extend):
-    """Validated (plant, t, U) of a taxi run."""
+def _taxi_setup(model, profile, speed, t, tracks, extend, band=False):
+    """Validated (plant, t, U, reduction) of a taxi run: the plant residualised above ``band``
+    (:func:`ride_band_plant`; ``False``: the plant as it is, unchecked)."""
     geometry = runway_geometry(model)
     ntr = _tracks(tracks)
     V = check_speed(speed)
     if ntr == 1:
         profiles = [profile]
     else:
-        if not (isinstance(profile, (tuple, list)) and len(profile) == 2):
-            raise ValueError("profile must be a pair (left, right) of runway.Profile for tracks=2, "
+        if not (isinstance(profile, (tuple, list)) and len(profile) == ntr):
+            what = "a pair (left, right)" if ntr == 2 else f"one per tyre ({', '.join(geometry.inputs)})"
+            raise ValueError(f"profile must be {what} of runway.Profile for tracks={ntr}, "
                              f"got {type(profile).__name__}")
         profiles = list(profile)
     for p in profiles:
@@ -692,13 +807,18 @@ def _taxi_setup(model, profile, speed, t, tracks, extend):
             raise ValueError(f"profile must be an aircraft_ss.excitation.profiles.Profile, got {type(p).__name__}")
     length = min(p.length for p in profiles)
     plant, inputs = _ground_plant(model)
+    red = None
     if t is None:
         duration = (length + (geometry.wheelbase if extend else 0.0)) / V
+        if band is not False:
+            plant, red = ride_band_plant(model, plant, None, band)
         t = _default_time(plant, duration, min(p.spacing for p in profiles), V)
         if not extend:
             _warn_unseen(profiles, geometry)
     else:
         t = _time(t)
+        if band is not False:
+            plant, red = ride_band_plant(model, plant, float(t[1] - t[0]), band)
     if not extend and V * t[-1] > length * (1 + 1e-9) + 1e-12:
         raise ValueError(
             f"t runs to {t[-1]:g} s, but at {V:g} m/s the profile ({length:g} m) ends at "
@@ -709,7 +829,7 @@ def _taxi_setup(model, profile, speed, t, tracks, extend):
         for i, d in enumerate(geometry.offsets):
             if weights[i, k]:
                 U[i] += weights[i, k] * p.height_at(p.distance[0] + V * t - d)
-    return plant, t, U
+    return plant, t, U, red
 
 
 def landing_impact(model: Model, sink_rate, t, damping=True) -> control.TimeResponseData:

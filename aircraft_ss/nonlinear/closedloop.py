@@ -163,8 +163,10 @@ def closed_loop_run(plant: GroundPlant, design, profile, speed, duration, dt=1e-
     Parameters
     ----------
     plant : GroundPlant
-    design : aircraft_ss.active.ActiveDesign
-        Designed on ``plant.model`` (same actuators).
+    design : ActiveDesign, RobustDesign or control.LTI
+        Any design :func:`aircraft_ss.active.as_design` takes, on
+        ``plant.model`` (same actuators): skyhook, LQR, LQG, H2,
+        H-infinity, or a user controller from plant outputs to the actuators.
     profile : Profile
         The runway (one track).
     speed : float
@@ -209,7 +211,10 @@ def closed_loop_run(plant: GroundPlant, design, profile, speed, duration, dt=1e-
     ``dt``, the controller updated at its own sample times from the sensors
     sampled there, its command held in between (zero-order hold).
     """
+    from ..active.designs import as_design
+
     model = plant.model
+    design = as_design(design, model)
     if tuple(design.plant.controls) != tuple(model.actuators):
         raise ModelError(f"design {design.name!r} drives {design.plant.controls}, the model has "
                          f"{model.actuators}")
@@ -516,7 +521,9 @@ def compare_nonlinear(plant: GroundPlant, designs, profile, speed, duration, dt=
     Parameters
     ----------
     plant : GroundPlant
-    designs : sequence of aircraft_ss.active.ActiveDesign
+    designs : sequence of designs
+        Any kind :func:`aircraft_ss.active.as_design` takes (skyhook, LQR,
+        LQG, H2, H-infinity, user controllers), on ``plant.model``.
     profile : Profile
         The runway (e.g. ``runway.iso8608("C", ...)``).
     speed, duration, dt : float
@@ -530,7 +537,7 @@ def compare_nonlinear(plant: GroundPlant, designs, profile, speed, duration, dt=
     -------
     NonlinearComparison
     """
-    from ..active import passive_design
+    from ..active.designs import as_design, passive_design
     from ..algorithms.fastresponse import modal_forced_response
     from .scenarios import taxi_run
 
@@ -545,6 +552,7 @@ def compare_nonlinear(plant: GroundPlant, designs, profile, speed, duration, dt=
                                 f"that of designs[{names.index(name)}] already")
                              + "; give each design its own name (name=... of the design function)")
     model = plant.model
+    designs = [as_design(d, model) for d in designs]
     seat = f"{model.topology.occupant().seat}_ddot"
     passive = taxi_run(plant, profile, speed, duration=duration, dt=dt, method=method)
     t = passive.time
