@@ -7,14 +7,14 @@ from ._deprecation import lazy_module
 
 _MOVED = {
     'ActiveDesign': 'aircraft_ss.active.designs.ActiveDesign',
-    'DEFAULT_WEIGHTS': 'aircraft_ss.active.designs.DEFAULT_WEIGHTS',
-    'LQRCost': 'aircraft_ss.active.designs.LQRCost',
+    'DEFAULT_WEIGHTS': 'aircraft_ss.active.optimal.DEFAULT_WEIGHTS',
+    'LQRCost': 'aircraft_ss.active.optimal.LQRCost',
     'UnstableDesignError': 'aircraft_ss.active.designs.UnstableDesignError',
     'UnstableDesignWarning': 'aircraft_ss.active.designs.UnstableDesignWarning',
     'closed_loop_design': 'aircraft_ss.active.designs.closed_loop_design',
-    'lqg_design': 'aircraft_ss.active.designs.lqg_design',
-    'lqr_cost': 'aircraft_ss.active.designs.lqr_cost',
-    'lqr_design': 'aircraft_ss.active.designs.lqr_design',
+    'lqg_design': 'aircraft_ss.active.optimal.lqg_design',
+    'lqr_cost': 'aircraft_ss.active.optimal.lqr_cost',
+    'lqr_design': 'aircraft_ss.active.optimal.lqr_design',
     'passive_design': 'aircraft_ss.active.designs.passive_design',
     'skyhook_design': 'aircraft_ss.active.designs.skyhook_design',
 }

@@ -43,3 +43,28 @@ def module_paths(public_only: bool = False) -> list[Path]:
             continue
         out.append(p)
     return out
+
+
+def control_result_instances(model) -> dict:
+    """One instance of each result class not built in the walkers themselves (short computations)."""
+    import control
+
+    from aircraft_ss.active import lqr_design
+    from aircraft_ss.active.uncertainty import parameter_box, robustness_study
+    from aircraft_ss.algorithms.loopatpoint import classical_margins
+    from aircraft_ss.algorithms.margins import disk_margins, sensitivity_sigma
+    from aircraft_ss.algorithms.reduction import modal_residualisation
+    from aircraft_ss.model.massprops import mass_properties
+
+    # a loop with known margins: L(s) = 2 / (s (s + 1)), one named signal
+    L = control.ss(control.tf([2.0], [1.0, 1.0, 0.0]), inputs="e", outputs="y", name="L")
+    box = parameter_box(model, {"k_fs": (25e3, 45e3)})
+    return {
+        "DiskMargins": disk_margins(L),
+        "LoopSensitivity": sensitivity_sigma(L),
+        "ClassicalMargins": classical_margins(L),
+        "ParameterBox": box,
+        "RobustnessResult": robustness_study(lqr_design(model), box, levels=None, n_freq=200),
+        "MassProperties": mass_properties(model),
+        "Residualised": modal_residualisation(model.to_statespace(), 20.0),
+    }

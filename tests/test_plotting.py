@@ -17,7 +17,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 import scipy.signal
-from _package import public_modules
+from _package import control_result_instances, public_modules
 
 import aircraft_ss
 from aircraft_ss import paper_model
@@ -393,6 +393,7 @@ def _instances(model):
         "SensitivityResult": sensitivity.frequency_sensitivities(model),
         **_ground_instances(model),
         **_roughness_instances(model),
+        **control_result_instances(model),
         "_unused": PoleZeroMap,
     }
 

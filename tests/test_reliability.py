@@ -493,7 +493,7 @@ def test_lqr_with_only_a_force_weight_is_the_zero_gain():
     import control
 
     from aircraft_ss.active import lqr_design
-    from aircraft_ss.active.designs import DEFAULT_WEIGHTS
+    from aircraft_ss.active.optimal import DEFAULT_WEIGHTS
 
     weights = {k: 0.0 for k in DEFAULT_WEIGHTS} | {"force": 1.0}
     d = lqr_design(paper_model(), **weights)

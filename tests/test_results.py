@@ -9,6 +9,7 @@ import control
 import matplotlib.pyplot as plt
 import numpy as np
 import pytest
+from _package import control_result_instances
 
 from aircraft_ss import results
 from aircraft_ss.results import Result, finish_plot, plot_axes
@@ -238,6 +239,7 @@ def _instances(model):
         "NonlinearComparison": cmp_nl,
         "ClosedLoopRun": cmp_nl.runs[0],
         **_roughness_instances(),
+        **control_result_instances(model),
     }
 
 

@@ -165,7 +165,7 @@ def loop_margins(design, at: str = "input", skew: float = 0.0, omega=None):
         Loop-at-a-time and multiloop disk margins.
     classical : aircraft_ss.algorithms.loopatpoint.ClassicalMargins
         Gain and phase margins with the loop broken at each signal.
-    sensitivity : aircraft_ss.algorithms.margins.SensitivityResult
+    sensitivity : aircraft_ss.algorithms.margins.LoopSensitivity
         Singular values of S and T.
 
     Examples

@@ -30,6 +30,8 @@ from typing import TYPE_CHECKING
 import control
 import numpy as np
 
+from .._checks import flag
+
 if TYPE_CHECKING:
     from .designs import ActiveDesign
 
@@ -147,6 +149,7 @@ def discretize(design, fs: float, method: str = "zoh", delay: int = 1,
     >>> d.dt, d.stable, d.controller.nstates
     (0.001, True, 3)
     """
+    allow_unstable = flag("allow_unstable", allow_unstable)
     d = _active_design(design)
     if d is None:
         raise TypeError(f"design: expected an ActiveDesign (or a robust design carrying one), "

@@ -43,6 +43,7 @@ from ..excitation.inputs import runway_geometry
 from ..excitation.profiles import iso8608_level, iso8608_psd
 from ..model.assembly import assemble
 from ..model.naming import floor_outputs
+from ..results import Result, plot_axes
 from .plant import role_outputs
 
 __all__ = [
@@ -112,7 +113,7 @@ _UNITS = {"mass": "kg", "inertia": "kg*m^2", "stiffness": "N/m", "damping": "N*s
 
 
 @dataclass(frozen=True)
-class ParameterBox:
+class ParameterBox(Result):
     """A box of uncertain parameters of one model.
 
     Attributes
@@ -221,9 +222,26 @@ class ParameterBox:
         values = {k: float(v[0]) for k, v in self.assignments(np.atleast_2d(point)).items()}
         return self.model.with_values(**values)
 
-    def __str__(self) -> str:
-        rows = [(p.name, ", ".join(p.targets), f"{p.low:.4g}", f"{p.high:.4g}", p.unit)
+    def table(self) -> list[dict]:
+        """One row per uncertain parameter: its name, what it sets and its range.
+
+        Returns
+        -------
+        list of dict
+            ``name``, ``sets``, ``low`` and ``high`` (in ``unit``: SI for one
+            target, a factor for a group) and ``unit``.
+        """
+        return [{"name": p.name, "sets": ", ".join(p.targets), "low": p.low, "high": p.high, "unit": p.unit}
                 for p in self.parameters]
+
+    def text(self) -> str:
+        """The box as text (also ``str()``).
+
+        Returns
+        -------
+        str
+        """
+        rows = [(r["name"], r["sets"], f"{r['low']:.4g}", f"{r['high']:.4g}", r["unit"]) for r in self.table()]
         return "uncertain parameters\n" + text_table(("name", "sets", "low", "high", "unit"), rows)
 
 
@@ -450,7 +468,7 @@ def _seat_aw(Acl, Bcl, Ccl, Dcl, f, delays, gt, w2, chunk: int = 8, dt=None):
 
 
 @dataclass(frozen=True, eq=False)
-class RobustnessResult:
+class RobustnessResult(Result):
     """A design's closed loop over a parameter box.
 
     Attributes
@@ -569,46 +587,48 @@ class RobustnessResult:
         return head + text_table(["point", *names, "stable", "max Re (1/s)", "a_w (m/s^2)",
                                   "passive", "reduction (%)"], rows)
 
-    def __str__(self) -> str:
-        return self.text()
 
-    def plot(self, ax=None):
-        """Seat a_w at every point against the passive one, nominal and worst marked.
+def robustness_result_plot(result, *, ax=None, fig=None):
+    """Seat a_w at every point against the passive one, nominal and worst marked.
 
-        Parameters
-        ----------
-        ax : matplotlib.axes.Axes, optional
-            Axes to draw in; default a new figure.
+    Parameters
+    ----------
+    result : RobustnessResult
+        What to draw.
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw in; default a new figure.
+    fig : matplotlib.figure.Figure, optional
+        Figure to draw in when ``ax`` is not given.
 
-        Returns
-        -------
-        control.ControlPlot
-            Active against passive seat ``a_w`` (m/s^2), one marker per
-            point (vertices, grid, samples told apart), the nominal and worst
-            points ringed, and the line of no change.
-        """
-        from ..plotting import STYLES, control_plot, new_axes
+    Returns
+    -------
+    control.ControlPlot
+        Active against passive seat ``a_w`` (m/s^2), one marker per
+        point (vertices, grid, samples told apart), the nominal and worst
+        points ringed, and the line of no change.
+    """
+    from ..plotting import STYLES, control_plot
 
-        ax = new_axes(ax)
-        lines = []
-        for k, what in enumerate(("vertex", "grid", "sample")):
-            sel = np.array([x == what for x in self.kind])
-            if sel.any():
-                lines.extend(ax.plot(self.passive_a_w[sel], self.a_w[sel], ls="none",
-                                     marker="osx"[k], color=STYLES[k][0], ms=4, label=what))
-        for i, label, color in ((self.nominal, "nominal", "k"), (self.worst, "worst", "C3")):
-            lines.extend(ax.plot([self.passive_a_w[i]], [self.a_w[i]], ls="none", marker="o",
-                                 mfc="none", mec=color, ms=10, label=label))
-        lo = float(np.nanmin(np.r_[self.passive_a_w, self.a_w]))
-        hi = float(np.nanmax(np.r_[self.passive_a_w, self.a_w]))
-        lines.extend(ax.plot([lo, hi], [lo, hi], color="0.6", lw=0.8))
-        ax.set_xlabel("passive seat a_w (m/s²)")
-        ax.set_ylabel(f"seat a_w with {self.design} (m/s²)")
-        ax.set_title(f"design {self.design!r} over the parameter box [robustness_study]",
-                     fontsize="medium")
-        ax.grid(alpha=0.3)
-        legend = ax.legend(fontsize="small")
-        return control_plot([lines], [[ax]], ax.figure, legend)
+    ax = plot_axes(ax, fig)
+    lines = []
+    for k, what in enumerate(("vertex", "grid", "sample")):
+        sel = np.array([x == what for x in result.kind])
+        if sel.any():
+            lines.extend(ax.plot(result.passive_a_w[sel], result.a_w[sel], ls="none",
+                                 marker="osx"[k], color=STYLES[k][0], ms=4, label=what))
+    for i, label, color in ((result.nominal, "nominal", "k"), (result.worst, "worst", "C3")):
+        lines.extend(ax.plot([result.passive_a_w[i]], [result.a_w[i]], ls="none", marker="o",
+                             mfc="none", mec=color, ms=10, label=label))
+    lo = float(np.nanmin(np.r_[result.passive_a_w, result.a_w]))
+    hi = float(np.nanmax(np.r_[result.passive_a_w, result.a_w]))
+    lines.extend(ax.plot([lo, hi], [lo, hi], color="0.6", lw=0.8))
+    ax.set_xlabel("passive seat a_w (m/s²)")
+    ax.set_ylabel(f"seat a_w with {result.design} (m/s²)")
+    ax.set_title(f"design {result.design!r} over the parameter box [robustness_study]",
+                 fontsize="medium")
+    ax.grid(alpha=0.3)
+    legend = ax.legend(fontsize="small")
+    return control_plot([lines], [[ax]], ax.figure, legend)
 
 
 def _controller_of(design):
@@ -859,7 +879,7 @@ def robust_lqr(model, box: ParameterBox, *, tune=("seat", "stroke"), roughness_c
     >>> d.kind, d.stable
     ('lqr', True)
     """
-    from .designs import DEFAULT_WEIGHTS, lqr_design
+    from .optimal import DEFAULT_WEIGHTS, lqr_design
 
     unknown = [k for k in tune if k not in DEFAULT_WEIGHTS]
     if unknown or not tune:

@@ -34,7 +34,7 @@ _EXPORTS = {
     'loop_at_a_point': '.loopatpoint',
     'classical_margins': '.loopatpoint',
     'DiskMargins': '.margins',
-    'SensitivityResult': '.margins',
+    'LoopSensitivity': '.margins',
     'loop_transfer': '.margins',
     'disk_margins': '.margins',
     'disk_gain_phase': '.margins',

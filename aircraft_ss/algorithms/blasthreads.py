@@ -22,6 +22,8 @@ import glob
 import os
 import sys
 
+from .._checks import flag
+
 __all__ = ["blas_threads", "machine_busy"]
 
 _LIBS = None   # the OpenBLAS libraries found, found once on first use
@@ -128,6 +130,7 @@ def blas_threads(n: int = 1, *, when_busy: bool = False):
     >>> float(x.sum())
     88000.0
     """
+    when_busy = flag("when_busy", when_busy)
     n = int(n)
     if n < 1:
         raise ValueError(f"n must be a positive number of threads, got {n!r}")

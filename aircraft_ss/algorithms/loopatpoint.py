@@ -22,6 +22,7 @@ import numpy as np
 import scipy.optimize
 
 from .._checks import text_table
+from ..results import Result, plot_axes
 from .margins import _abcd, _check_loop, _db, _grid, _response
 
 __all__ = ["ClassicalMargins", "loop_at_a_point", "classical_margins"]
@@ -85,7 +86,7 @@ def loop_at_a_point(L, signal) -> control.StateSpace:
 
 
 @dataclass(frozen=True, eq=False)
-class ClassicalMargins:
+class ClassicalMargins(Result):
     """Classical gain and phase margins of each channel, broken one at a time.
 
     Attributes
@@ -143,45 +144,47 @@ class ClassicalMargins:
         return (f"classical margins, loop broken at each channel of the {self.location}\n"
                 + text_table(("channel", "GM (dB)", "at (Hz)", "PM (deg)", "at (Hz)"), rows))
 
-    def __str__(self) -> str:
-        return self.text()
 
-    def plot(self, ax=None):
-        """Nyquist curves of each channel's loop near the critical point.
+def classical_margins_plot(result, *, ax=None, fig=None):
+    """Nyquist curves of each channel's loop near the critical point.
 
-        Parameters
-        ----------
-        ax : matplotlib.axes.Axes, optional
-            Axes to draw in; default a new figure.
+    Parameters
+    ----------
+    result : ClassicalMargins
+        What to draw.
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw in; default a new figure.
+    fig : matplotlib.figure.Figure, optional
+        Figure to draw in when ``ax`` is not given.
 
-        Returns
-        -------
-        control.ControlPlot
-            ``L_i(j omega)`` (-) in the complex plane for the positive
-            frequencies of the grid, one line per channel, the critical
-            point -1 and the unit circle, limited to |L| <= 3.
-        """
-        from ..plotting import STYLES, control_plot, new_axes
+    Returns
+    -------
+    control.ControlPlot
+        ``L_i(j omega)`` (-) in the complex plane for the positive
+        frequencies of the grid, one line per channel, the critical
+        point -1 and the unit circle, limited to |L| <= 3.
+    """
+    from ..plotting import STYLES, control_plot
 
-        ax = new_axes(ax)
-        lines = []
-        for k, c in enumerate(self.channels):
-            color, ls, _ = STYLES[k % len(STYLES)]
-            z = self.responses[k]
-            lines.extend(ax.plot(z.real, z.imag, color=color, ls=ls, lw=1.0, label=c))
-        th = np.linspace(0, 2 * np.pi, 200)
-        lines.extend(ax.plot(np.cos(th), np.sin(th), color="0.6", lw=0.6))
-        lines.extend(ax.plot([-1], [1e-12], "k+", ms=10))
-        ax.set_xlim(-3, 3)
-        ax.set_ylim(-3, 3)
-        ax.set_aspect("equal")
-        ax.set_xlabel("Re L (-)")
-        ax.set_ylabel("Im L (-)")
-        ax.set_title(f"loop at each channel of the {self.location} [classical_margins]",
-                     fontsize="medium")
-        ax.grid(alpha=0.3)
-        legend = ax.legend(fontsize="small")
-        return control_plot([lines], [[ax]], ax.figure, legend)
+    ax = plot_axes(ax, fig)
+    lines = []
+    for k, c in enumerate(result.channels):
+        color, ls, _ = STYLES[k % len(STYLES)]
+        z = result.responses[k]
+        lines.extend(ax.plot(z.real, z.imag, color=color, ls=ls, lw=1.0, label=c))
+    th = np.linspace(0, 2 * np.pi, 200)
+    lines.extend(ax.plot(np.cos(th), np.sin(th), color="0.6", lw=0.6))
+    lines.extend(ax.plot([-1], [1e-12], "k+", ms=10))
+    ax.set_xlim(-3, 3)
+    ax.set_ylim(-3, 3)
+    ax.set_aspect("equal")
+    ax.set_xlabel("Re L (-)")
+    ax.set_ylabel("Im L (-)")
+    ax.set_title(f"loop at each channel of the {result.location} [classical_margins]",
+                 fontsize="medium")
+    ax.grid(alpha=0.3)
+    legend = ax.legend(fontsize="small")
+    return control_plot([lines], [[ax]], ax.figure, legend)
 
 
 def _classical(Li: control.StateSpace, w: np.ndarray):

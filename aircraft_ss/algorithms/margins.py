@@ -15,7 +15,7 @@ continuous or discrete time) closed in *negative* feedback, ``e = r - L e``
   (:class:`DiskMargins`);
 - :func:`sensitivity_sigma`: singular values of the sensitivity
   ``S = (I + L)^-1`` and the complementary sensitivity ``T = I - S`` over a
-  frequency grid, with their peaks (:class:`SensitivityResult`);
+  frequency grid, with their peaks (:class:`LoopSensitivity`);
 - :func:`aircraft_ss.algorithms.loopatpoint.loop_at_a_point` and
   :func:`~aircraft_ss.algorithms.loopatpoint.classical_margins` (their own
   module): the SISO loop seen with the loop broken at one named signal and
@@ -35,10 +35,11 @@ import numpy as np
 import scipy.optimize
 
 from .._checks import frequencies, text_table
+from ..results import Result, plot_axes
 
 __all__ = [
     "DiskMargins",
-    "SensitivityResult",
+    "LoopSensitivity",
     "loop_transfer",
     "disk_margins",
     "disk_gain_phase",
@@ -350,7 +351,7 @@ def loop_transfer(plant: control.StateSpace, controller: control.StateSpace, at:
 
 
 @dataclass(frozen=True, eq=False)
-class DiskMargins:
+class DiskMargins(Result):
     """Disk margins of a loop: loop-at-a-time per channel and multiloop.
 
     Attributes
@@ -443,42 +444,44 @@ class DiskMargins:
         return head + text_table(("channel", "alpha", "gain low (dB)", "gain high (dB)",
                                   "phase (deg)", "at (Hz)"), rows)
 
-    def __str__(self) -> str:
-        return self.text()
 
-    def plot(self, ax=None):
-        """The disk margin against frequency: each channel and the multiloop.
+def disk_margins_plot(result, *, ax=None, fig=None):
+    """The disk margin against frequency: each channel and the multiloop.
 
-        Parameters
-        ----------
-        ax : matplotlib.axes.Axes, optional
-            Axes to draw in; default a new figure.
+    Parameters
+    ----------
+    result : DiskMargins
+        What to draw.
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw in; default a new figure.
+    fig : matplotlib.figure.Figure, optional
+        Figure to draw in when ``ax`` is not given.
 
-        Returns
-        -------
-        control.ControlPlot
-            The disk margin (-) at each frequency (Hz), log-log, one line per
-            channel (loop-at-a-time) and a black line for the multiloop
-            margin; the smallest values marked.
-        """
-        from ..plotting import STYLES, control_plot, new_axes
+    Returns
+    -------
+    control.ControlPlot
+        The disk margin (-) at each frequency (Hz), log-log, one line per
+        channel (loop-at-a-time) and a black line for the multiloop
+        margin; the smallest values marked.
+    """
+    from ..plotting import STYLES, control_plot
 
-        ax = new_axes(ax)
-        f = self.omega / (2 * math.pi)
-        lines = []
-        for k, c in enumerate(self.channels):
-            color, ls, _ = STYLES[k % len(STYLES)]
-            lines.extend(ax.loglog(f, self.channel_curves[k], color=color, ls=ls, lw=1.0, label=c))
-            lines.extend(ax.plot([self.frequency[k] / (2 * math.pi)], [self.alpha[k]], "o",
-                                 color=color, ms=4))
-        lines.extend(ax.loglog(f, self.multiloop_curve, color="k", lw=1.5, label="multiloop"))
-        ax.set_xlabel("frequency (Hz)")
-        ax.set_ylabel("disk margin alpha (-)")
-        ax.set_title(f"disk margins at the {self.location}, skew {self.skew:g} [disk_margins]",
-                     fontsize="medium")
-        ax.grid(alpha=0.3, which="both")
-        legend = ax.legend(fontsize="small")
-        return control_plot([lines], [[ax]], ax.figure, legend)
+    ax = plot_axes(ax, fig)
+    f = result.omega / (2 * math.pi)
+    lines = []
+    for k, c in enumerate(result.channels):
+        color, ls, _ = STYLES[k % len(STYLES)]
+        lines.extend(ax.loglog(f, result.channel_curves[k], color=color, ls=ls, lw=1.0, label=c))
+        lines.extend(ax.plot([result.frequency[k] / (2 * math.pi)], [result.alpha[k]], "o",
+                             color=color, ms=4))
+    lines.extend(ax.loglog(f, result.multiloop_curve, color="k", lw=1.5, label="multiloop"))
+    ax.set_xlabel("frequency (Hz)")
+    ax.set_ylabel("disk margin alpha (-)")
+    ax.set_title(f"disk margins at the {result.location}, skew {result.skew:g} [disk_margins]",
+                 fontsize="medium")
+    ax.grid(alpha=0.3, which="both")
+    legend = ax.legend(fontsize="small")
+    return control_plot([lines], [[ax]], ax.figure, legend)
 
 
 def disk_margins(L, skew: float = 0.0, omega=None, *, location: str = "loop") -> DiskMargins:
@@ -589,7 +592,7 @@ def disk_margins(L, skew: float = 0.0, omega=None, *, location: str = "loop") ->
 
 
 @dataclass(frozen=True, eq=False)
-class SensitivityResult:
+class LoopSensitivity(Result):
     """Singular values of the sensitivity and complementary sensitivity over frequency.
 
     Attributes
@@ -642,44 +645,46 @@ class SensitivityResult:
         return (f"sensitivity peaks at the {self.location}\n"
                 + text_table(("", "peak (-)", "peak (dB)", "at (Hz)"), rows))
 
-    def __str__(self) -> str:
-        return self.text()
 
-    def plot(self, ax=None):
-        """Singular values of S and T (dB) against frequency (Hz).
+def loop_sensitivity_plot(result, *, ax=None, fig=None):
+    """Singular values of S and T (dB) against frequency (Hz).
 
-        Parameters
-        ----------
-        ax : matplotlib.axes.Axes, optional
-            Axes to draw in; default a new figure.
+    Parameters
+    ----------
+    result : LoopSensitivity
+        What to draw.
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw in; default a new figure.
+    fig : matplotlib.figure.Figure, optional
+        Figure to draw in when ``ax`` is not given.
 
-        Returns
-        -------
-        control.ControlPlot
-            Largest and smallest singular value of ``S`` (solid, dashed) and
-            ``T`` (second colour), in dB, against frequency in Hz.
-        """
-        from ..plotting import control_plot, new_axes
+    Returns
+    -------
+    control.ControlPlot
+        Largest and smallest singular value of ``S`` (solid, dashed) and
+        ``T`` (second colour), in dB, against frequency in Hz.
+    """
+    from ..plotting import control_plot
 
-        ax = new_axes(ax)
-        f = self.omega / (2 * math.pi)
-        lines = []
-        for sv, color, name in ((self.sigma_S, "C0", "S"), (self.sigma_T, "C1", "T")):
-            db = 20 * np.log10(np.maximum(sv, 1e-300))
-            lines.extend(ax.semilogx(f, db[:, 0], color=color, lw=1.2, label=f"max sigma({name})"))
-            if sv.shape[1] > 1:
-                lines.extend(ax.semilogx(f, db[:, -1], color=color, ls="--", lw=0.8,
-                                         label=f"min sigma({name})"))
-        ax.set_xlabel("frequency (Hz)")
-        ax.set_ylabel("singular value (dB)")
-        ax.set_title(f"sensitivity S and complementary sensitivity T at the {self.location} "
-                     "[sensitivity_sigma]", fontsize="medium")
-        ax.grid(alpha=0.3, which="both")
-        legend = ax.legend(fontsize="small")
-        return control_plot([lines], [[ax]], ax.figure, legend)
+    ax = plot_axes(ax, fig)
+    f = result.omega / (2 * math.pi)
+    lines = []
+    for sv, color, name in ((result.sigma_S, "C0", "S"), (result.sigma_T, "C1", "T")):
+        db = 20 * np.log10(np.maximum(sv, 1e-300))
+        lines.extend(ax.semilogx(f, db[:, 0], color=color, lw=1.2, label=f"max sigma({name})"))
+        if sv.shape[1] > 1:
+            lines.extend(ax.semilogx(f, db[:, -1], color=color, ls="--", lw=0.8,
+                                     label=f"min sigma({name})"))
+    ax.set_xlabel("frequency (Hz)")
+    ax.set_ylabel("singular value (dB)")
+    ax.set_title(f"sensitivity S and complementary sensitivity T at the {result.location} "
+                 "[sensitivity_sigma]", fontsize="medium")
+    ax.grid(alpha=0.3, which="both")
+    legend = ax.legend(fontsize="small")
+    return control_plot([lines], [[ax]], ax.figure, legend)
 
 
-def sensitivity_sigma(L, omega=None, *, location: str = "loop") -> SensitivityResult:
+def sensitivity_sigma(L, omega=None, *, location: str = "loop") -> LoopSensitivity:
     r"""Singular values of ``S = (I + L)^-1`` and ``T = I - S`` over a frequency grid.
 
     Parameters
@@ -693,7 +698,7 @@ def sensitivity_sigma(L, omega=None, *, location: str = "loop") -> SensitivityRe
 
     Returns
     -------
-    SensitivityResult
+    LoopSensitivity
 
     Examples
     --------
@@ -720,4 +725,4 @@ def sensitivity_sigma(L, omega=None, *, location: str = "loop") -> SensitivityRe
     else:
         wS, pS = float(w[sS[:, 0].argmax()]), float(sS[:, 0].max())
         wT, pT = float(w[sT[:, 0].argmax()]), float(sT[:, 0].max())
-    return SensitivityResult(w, sS, sT, pS, pT, wS, wT, tuple(L.input_labels), location)
+    return LoopSensitivity(w, sS, sT, pS, pT, wS, wT, tuple(L.input_labels), location)

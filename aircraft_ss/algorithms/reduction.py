@@ -16,6 +16,7 @@ import control
 import numpy as np
 import scipy.linalg
 
+from ..results import Result
 from .fastresponse import ModalForm
 
 __all__ = ["ReducedSystem", "Residualised", "balanced_truncation", "modal_truncation", "modal_residualisation"]
@@ -286,7 +287,7 @@ def modal_truncation(sys: control.StateSpace, keep=None, *, band=None,
 
 
 @dataclass(frozen=True, eq=False)
-class Residualised:
+class Residualised(Result):
     """A system with its modes above a frequency replaced by their static response.
 
     Attributes
@@ -333,8 +334,24 @@ class Residualised:
         """
         return max((self.errors or {}).get(o, 0.0) for o in outputs) if outputs else 0.0
 
+    def table(self) -> list[dict]:
+        """One row per output: its relative error over the band.
+
+        Returns
+        -------
+        list of dict
+            ``output`` and ``error`` (-, relative to the output's largest
+            response in ``band``).
+        """
+        return [{"output": k, "error": v} for k, v in (self.errors or {}).items()]
+
     def text(self) -> str:
-        """One sentence: what was residualised and the error it makes in the band."""
+        """One sentence: what was residualised and the error it makes in the band.
+
+        Returns
+        -------
+        str
+        """
         if self.removed_hz.size == 0:
             return f"no mode above {self.f_max:g} Hz: the system as it is"
         worst = max(self.errors, key=self.errors.get) if self.errors else "?"

@@ -7,6 +7,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from .._checks import flag
 from ..exceptions import ModelError
 from .beam import element_mass, element_stiffness, hermite
 from .description import GROUND, Description, parameter_matrix
@@ -209,6 +210,7 @@ def assemble(desc: Description, values: np.ndarray | None = None, *, damping: bo
     >>> a.K.shape, bool((a.K == a.K.transpose(0, 2, 1)).all())
     ((1, 11, 11), True)
     """
+    damping = flag("damping", damping)
     if values is None:
         values = parameter_matrix(desc)
     values = np.asarray(values, dtype=float)

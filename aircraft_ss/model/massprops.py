@@ -28,6 +28,7 @@ import numpy as np
 
 from .._checks import text_table
 from ..exceptions import ModelError
+from ..results import Result
 from .gearlaws import G
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -37,7 +38,7 @@ __all__ = ["MassProperties", "mass_properties"]
 
 
 @dataclass(frozen=True, eq=False)
-class MassProperties:
+class MassProperties(Result):
     """Weight-and-balance figures of a model.
 
     Attributes
@@ -69,17 +70,26 @@ class MassProperties:
     roll_inertia: float
     groups: tuple = ()
 
-    def table(self) -> str:
-        """The per-group masses and centres of gravity as a text table.
+    def table(self) -> list[dict]:
+        """One row per group and a total row.
 
         Returns
         -------
-        str
-            One row per group and a total row: mass (kg), x aft (m).
+        list of dict
+            ``group``, ``mass`` (kg) and ``x_cg`` (m aft of the reference
+            point; NaN without pitch).
         """
-        rows = [(g, f"{m:.6g}", "" if np.isnan(x) else f"{x:+.4f}") for g, m, x in self.groups]
-        rows.append(("total", f"{self.mass:.6g}", "" if np.isnan(self.x_cg) else f"{self.x_cg:+.4f}"))
-        return text_table(("group", "mass (kg)", "x_cg aft (m)"), rows)
+        rows = [{"group": g, "mass": m, "x_cg": x} for g, m, x in self.groups]
+        return rows + [{"group": "total", "mass": self.mass, "x_cg": self.x_cg}]
+
+    def column_units(self) -> dict:
+        """Units of the table's columns.
+
+        Returns
+        -------
+        dict
+        """
+        return {"group": "", "mass": "kg", "x_cg": "m"}
 
     def text(self) -> str:
         """Summary and table, for the CLI and the report.
@@ -91,38 +101,43 @@ class MassProperties:
         def fmt(v, unit, spec=".4f"):
             return "n/a" if np.isnan(v) else f"{v:{spec}} {unit}"
 
+        rows = [(r["group"], f"{r['mass']:.6g}", "" if np.isnan(r["x_cg"]) else f"{r['x_cg']:+.4f}")
+                for r in self.table()]
         lines = [f"Mass properties of {self.model}",
                  f"  total mass {self.mass:.6g} kg (weight {self.mass * G / 1e3:.4g} kN)",
                  f"  centre of gravity {fmt(self.x_cg, 'm')} aft, {fmt(self.z_cg, 'm')} left "
                  "of the reference point",
                  f"  pitch inertia about the CG {fmt(self.pitch_inertia, 'kg*m^2', '.6g')}, "
-                 f"roll inertia {fmt(self.roll_inertia, 'kg*m^2', '.6g')}", "", self.table()]
+                 f"roll inertia {fmt(self.roll_inertia, 'kg*m^2', '.6g')}", "",
+                 text_table(("group", "mass (kg)", "x_cg aft (m)"), rows)]
         return "\n".join(lines)
 
-    def __str__(self) -> str:
-        return self.text()
 
-    def plot(self, ax=None):
-        """Bar chart of the group masses (kg, log scale).
+def mass_properties_plot(result, *, ax=None, fig=None):
+    """Bar chart of the group masses (kg, log scale).
 
-        Parameters
-        ----------
-        ax : matplotlib.axes.Axes, optional
+    Parameters
+    ----------
+    result : MassProperties
+        What to draw.
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw in; default a new figure.
+    fig : matplotlib.figure.Figure, optional
+        Figure to draw in when ``ax`` is not given.
 
-        Returns
-        -------
-        control.ControlPlot
-        """
-        from ..plotting import control_plot, new_axes
+    Returns
+    -------
+    control.ControlPlot
+    """
+    from ..results import finish_plot, plot_axes
 
-        fig, ax = new_axes(ax)
-        names = [g for g, _, _ in self.groups]
-        bars = ax.bar(range(len(names)), [m for _, m, _ in self.groups])
-        ax.set_xticks(range(len(names)), names, rotation=30, ha="right")
-        ax.set_yscale("log")
-        ax.set_ylabel("mass (kg)")
-        ax.set_title(f"{self.model}: total {self.mass:.5g} kg", fontsize="medium")
-        return control_plot([list(bars)], [[ax]], fig)
+    ax = plot_axes(ax, fig)
+    names = [g for g, _, _ in result.groups]
+    bars = ax.bar(range(len(names)), [m for _, m, _ in result.groups])
+    ax.set_xticks(range(len(names)), names, rotation=30, ha="right")
+    ax.set_yscale("log")
+    return finish_plot(ax, list(bars), xlabel="group", ylabel="mass (kg)",
+                       title=f"{result.model}: total {result.mass:.5g} kg", legend=False, grid=False)
 
 
 def _point_positions(model: Model) -> np.ndarray:

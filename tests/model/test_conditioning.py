@@ -87,5 +87,9 @@ def test_a_model_with_too_wide_a_frequency_range_warns_then_is_refused():
         Model(model(ok))
     with pytest.warns(RuntimeWarning, match="resolved only to about"):
         Model(model(10 * RESOLUTION_WARNING / (2 * eps)))
-    with pytest.raises(ModelError, match="span too wide a range.*bodies.light.mass"):
+    # Model.modes() solves the slow modes from the inverse pencil: resolved to n eps sqrt(span),
+    # so a model is refused only where even that bound passes RESOLUTION_ERROR
+    with pytest.warns(RuntimeWarning, match="resolved only to about"):
         Model(model(10 * RESOLUTION_ERROR / (2 * eps)))
+    with pytest.raises(ModelError, match="span too wide a range.*bodies.light.mass"):
+        Model(model((10 * RESOLUTION_ERROR / (2 * eps)) ** 2))
