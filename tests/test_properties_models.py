@@ -6,8 +6,9 @@ stiff-beam limit (the rigid counterpart),
 rigid translation, the linearisation of the nonlinear plant, the drop-test energy
 balance, chains derived as declared.
 
-Examples per property: ``AIRCRAFT_SS_HYPOTHESIS=ci`` runs 200 (the CI profile),
-the default ``dev`` profile 25.
+Examples per property: the ``ci`` profile runs 200, the ``dev`` profile 25. CI
+(``CI`` set in the environment, as ``.ci/run`` runs) takes ``ci``, a developer's
+run ``dev``; ``AIRCRAFT_SS_HYPOTHESIS=ci`` or ``=dev`` chooses either.
 """
 
 import os
@@ -28,7 +29,7 @@ settings.register_profile("ci", max_examples=200, deadline=None, derandomize=Tru
                           suppress_health_check=[HealthCheck.too_slow])
 settings.register_profile("dev", max_examples=25, deadline=None, derandomize=True, database=None,
                           suppress_health_check=[HealthCheck.too_slow])
-profile = settings.get_profile(os.environ.get("AIRCRAFT_SS_HYPOTHESIS", "dev"))
+profile = settings.get_profile(os.environ.get("AIRCRAFT_SS_HYPOTHESIS", "ci" if os.environ.get("CI") else "dev"))
 
 
 def _gear(i, point, k, c, m):

@@ -60,6 +60,8 @@ _EXPORTS = {
     'sensor_kind': '.plant',
     'role_outputs': '.plant',
     'gear_mounts': '.plant',
+    'compare_robustness': '.retune',
+    'robust_lqr': '.retune',
     'RobustDesign': '.robust',
     'DEFAULT_PERFORMANCE': '.robust',
     'generalized_plant': '.robust',
@@ -79,8 +81,6 @@ _EXPORTS = {
     'RobustnessResult': '.uncertainty',
     'parameter_box': '.uncertainty',
     'robustness_study': '.uncertainty',
-    'robust_lqr': '.uncertainty',
-    'compare_robustness': '.uncertainty',
 }
 
 __all__ = list(_EXPORTS)

@@ -563,8 +563,10 @@ def compare(model: Model, designs, runs: Sequence[Run] | None = None, *,
         out[key] = d
     plant = active_plant(model)
     designs = {"passive": passive_design(plant), **out}
-    def loop(d, dt):
-        return ride_band_plant(model, d.closed_loop, dt, band)[0] if band is not None else d.closed_loop
+    def loop(d, dt, argument="t"):
+        if band is None:
+            return d.closed_loop
+        return ride_band_plant(model, d.closed_loop, dt, band, argument=argument)[0]
 
     omega_max = max(fastest_mode(loop(d, None).A) for d in designs.values() if not d.dt)
     if runs is None:
@@ -591,7 +593,7 @@ def compare(model: Model, designs, runs: Sequence[Run] | None = None, *,
     for r in runs:
         dt = float(r.time[1] - r.time[0])
         for k, d in designs.items():
-            loops[r.name, k] = loop(d, dt)
+            loops[r.name, k] = loop(d, dt, f"runs: run {r.name!r}")
         check_step(dt, max(fastest_mode(loops[r.name, k].A) for k in designs),
                    f"runs: run {r.name!r}", stacklevel=3)
     metrics, responses = {}, {}

@@ -198,6 +198,7 @@ class ActiveDesign(Result):
         --------
         >>> import control, numpy as np
         >>> from aircraft_ss import paper_model
+        >>> from aircraft_ss.active import lqr_design
         >>> P, K_fb = lqr_design(paper_model()).feedback_form()
         >>> bool(np.all(control.feedback(P, K_fb).poles().real < 0))
         True

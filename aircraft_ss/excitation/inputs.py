@@ -581,7 +581,7 @@ def _warn_unseen(profiles, geometry) -> None:
 ISO2631_F_MAX = 80.0
 
 
-def ride_band_plant(model: Model, plant: control.StateSpace, dt=None, band="auto"):
+def ride_band_plant(model: Model, plant: control.StateSpace, dt=None, band="auto", *, argument: str = "t"):
     """The plant a time run steps: modes above the ride band residualised, chosen and stated.
 
     Parameters
@@ -599,6 +599,9 @@ def ride_band_plant(model: Model, plant: control.StateSpace, dt=None, band="auto
         above (none for a model without such modes: the plant as it is); the
         error is measured up to half that frequency. A float: keep
         the modes up to that frequency (Hz). None: keep every mode.
+    argument : str, optional
+        What the step belongs to, for the message of a step that cannot
+        resolve the kept modes (default "t").
 
     Returns
     -------
@@ -637,7 +640,7 @@ def ride_band_plant(model: Model, plant: control.StateSpace, dt=None, band="auto
             plant = red.system
     if dt is not None:
         try:
-            check_step(dt, fastest_mode(plant.A), "t", stacklevel=4)
+            check_step(dt, fastest_mode(plant.A), argument, stacklevel=4)
         except ValueError as exc:
             f = fastest_mode(plant.A) / (2 * np.pi)
             modes = model.modes()

@@ -212,16 +212,18 @@ def _ground_profiles(plant, profile, tracks):
     from ..excitation.inputs import runway_geometry
     from ..excitation.profiles import Profile
 
-    if isinstance(tracks, bool) or tracks not in (1, 2):
-        raise ValueError(f"tracks must be 1 (one profile under every tyre) or 2 (a pair of "
-                         f"profiles, left and right), got {tracks!r}")
+    if isinstance(tracks, bool) or tracks not in (1, 2, 3):
+        raise ValueError(f"tracks must be 1 (one profile under every tyre), 2 (a pair of profiles, "
+                         f"left and right) or 3 (one line per tyre, in the order of the runway "
+                         f"inputs), got {tracks!r}")
     geometry = runway_geometry(plant.model)
     if tracks == 1:
         profiles = [profile]
     else:
-        if isinstance(profile, Profile) or not isinstance(profile, (tuple, list)) or len(profile) != 2:
-            raise ValueError(f"tracks=2 needs a pair of profiles (left, right), got "
-                             f"{type(profile).__name__}")
+        what = "a pair of profiles (left, right)" if tracks == 2 else "one profile per runway input"
+        if isinstance(profile, Profile) or not isinstance(profile, (tuple, list)) or len(profile) != tracks:
+            raise ValueError(f"tracks={tracks} needs {what}, got {type(profile).__name__}"
+                             + (f" of {len(profile)}" if isinstance(profile, (tuple, list)) else ""))
         profiles = list(profile)
     for p in profiles:
         if not isinstance(p, Profile):

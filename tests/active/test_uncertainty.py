@@ -18,9 +18,7 @@ from aircraft_ss.active import (
 )
 from aircraft_ss.active.uncertainty import (
     ParameterBox,
-    compare_robustness,
     parameter_box,
-    robust_lqr,
     robustness_study,
 )
 from aircraft_ss.algorithms.signals import subsystem
@@ -118,16 +116,6 @@ def test_lqg_loses_stability_in_the_box(designs, box, studies):
     assert re_max > 0 and re_max == pytest.approx(r.max_real_pole[w], rel=1e-6)
     assert math.isnan(r.a_w[w]) and "NO" in r.text()
 
-
-def test_robust_retune_is_no_worse_at_the_vertices(nominal):
-    box = parameter_box(nominal, {"k_fs": (25e3, 45e3), "strut_c": (0.7, 1.3, ("c_ll", "c_lr", "c_ln"))})
-    base = robustness_study(lqr_design(nominal), box, levels=None)
-    rob = robust_lqr(nominal, box, tune=("seat", "stroke"), maxiter=12, n_freq=400)
-    again = robustness_study(rob, box, levels=None)
-    assert again.stable.all()
-    assert np.nanmax(again.a_w) <= np.nanmax(base.a_w) * (1 + 1e-3)
-    text = compare_robustness([base, again])
-    assert "lqr_robust" in text and "worst a_w" in text
 
 
 def test_another_model(tmp_path):

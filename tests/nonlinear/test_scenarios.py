@@ -576,7 +576,8 @@ def bump():
     (lambda p, b: takeoff_run(p, b, 10.0, 1e-6), r"the time from 0 to 10 m/s at 1e-06 m/s\^2 = 1e\+07 s"),
     (lambda p, b: landing_run(p, 2.0, dt=0), r"dt must be finite and > 0 s, got 0"),
     (lambda p, b: landing_run(p, 2.0, dt=float("nan")), r"dt must be finite and > 0 s, got nan"),
-    (lambda p, b: taxi_run(p, b, 20.0, tracks=3), r"tracks must be 1 .* or 2 .*, got 3"),
+    (lambda p, b: taxi_run(p, b, 20.0, tracks=3), r"tracks=3 needs one profile per runway input, got Profile"),
+    (lambda p, b: taxi_run(p, b, 20.0, tracks=4), r"tracks must be 1 .*, 2 .* or 3 .*, got 4"),
     (lambda p, b: taxi_run(p, b, 20.0, tracks=2), r"tracks=2 needs a pair of profiles"),
     (lambda p, b: taxi_run(p, b, 1e6), r"500 m per half step is more than 2 samples .* use dt <= 2e-07 s"),
 ])

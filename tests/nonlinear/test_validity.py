@@ -50,9 +50,6 @@ def test_difference_and_limit_in_closed_form():
     assert len(c.table()) == 3 and "bump height" in c.text()
 
 
-@pytest.mark.xfail(strict=True, raises=KeyError,
-                   reason="compare_bumps/compare_landings build the stroke output names by stripping a "
-                          "'u_' prefix from the actuator names instead of asking the model for them")
 def test_a_model_with_other_actuator_names():
     renamed = GroundPlant(load_model(ROOT / "docs" / "examples" / "renamed.toml"))
     c = compare_bumps(renamed, [0.002])

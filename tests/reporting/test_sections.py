@@ -31,10 +31,12 @@ class _Writer:
         return name
 
 
-def test_the_paper_sections_are_left_out_for_another_model():
+def test_the_flexible_section_on_a_rigid_model_says_which_role_is_missing():
+    # another model than the paper's, without a beam: the flexible section is left out,
+    # and the reason names the role the model lacks (the report's index lists it)
     w = _Writer(_Subject(paper_model(k_fs=50e3)))
-    assert sections._section_flexible(w) == ""
-    assert sections._section_nonlinear(w) == ""
+    with pytest.raises(sections.SectionSkipped, match=r"no beam fuselage \(\[fuselage\] beam"):
+        sections._section_flexible(w)
     assert w.files == {}
 
 
