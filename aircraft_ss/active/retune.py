@@ -31,6 +31,7 @@ def compare_robustness(results) -> str:
     --------
     >>> from aircraft_ss import paper_model
     >>> from aircraft_ss.active import skyhook_design
+    >>> from aircraft_ss.active.uncertainty import parameter_box, robustness_study
     >>> model = paper_model()
     >>> box = parameter_box(model, {"k_fs": (25e3, 40e3)})
     >>> print(compare_robustness([robustness_study(skyhook_design(model), box, levels=None)]))
@@ -89,6 +90,7 @@ def robust_lqr(model, box: ParameterBox, *, tune=("seat", "stroke"), roughness_c
     Examples
     --------
     >>> from aircraft_ss import paper_model
+    >>> from aircraft_ss.active.uncertainty import parameter_box
     >>> model = paper_model()
     >>> box = parameter_box(model, {"k_fs": (25e3, 40e3)})
     >>> d = robust_lqr(model, box, tune=("seat",), maxiter=3)

@@ -135,11 +135,34 @@ def browser():
         shutil.rmtree(profile, ignore_errors=True)
 
 
+def _settled(read, timeout=10.0):
+    """``read()`` once the page holds still: an element redrawn under the reader is read again."""
+    from selenium.common.exceptions import StaleElementReferenceException
+
+    end = time.monotonic() + timeout
+    while True:
+        try:
+            return read()
+        except StaleElementReferenceException:
+            if time.monotonic() > end:
+                raise
+            time.sleep(0.1)
+
+
 def _shown_a_w(driver):
     from selenium.webdriver.common.by import By
 
-    els = driver.find_elements(By.CSS_SELECTOR, ".ass-seat-aw")
-    return float(els[0].get_attribute("data-value")) if els else None
+    def read():
+        els = driver.find_elements(By.CSS_SELECTOR, ".ass-seat-aw")
+        return float(els[0].get_attribute("data-value")) if els else None
+
+    return _settled(read)
+
+
+def _text(driver, css):
+    from selenium.webdriver.common.by import By
+
+    return _settled(lambda: driver.find_element(By.CSS_SELECTOR, css).text)
 
 
 def test_dragging_a_slider_shows_the_a_w_the_api_computes(served, browser):
@@ -174,18 +197,18 @@ def test_dragging_a_slider_shows_the_a_w_the_api_computes(served, browser):
     # the page's own account of its values: the with_values(...) call behind the button
     browser.find_element(By.XPATH, "//button[contains(., 'with_values')]").click()
     WebDriverWait(browser, 20).until(lambda d: d.find_elements(By.CSS_SELECTOR, "pre.ass-call"))
-    call = browser.find_element(By.CSS_SELECTOR, "pre.ass-call").text
+    call = _text(browser, "pre.ass-call")
     m = re.fullmatch(rf"model\.with_values\({NAME}=([^,)]+)\)", call.strip())
     assert m, call
     value = float(m.group(1))
     assert value > model.description.value(NAME)           # dragged to the right: stiffer
     expected = random_runway_rms(model.with_values(**{NAME: value}), "C", 10.0).a_w
     assert shown == pytest.approx(expected, rel=1e-12)
-    assert browser.find_element(By.CSS_SELECTOR, ".ass-seat-aw").text == f"{expected:.4g}"
+    assert _text(browser, ".ass-seat-aw") == f"{expected:.4g}"
     # the label the page prints is the one of that value
     from aircraft_ss.comfort.iso2631 import comfort_label
 
-    verdict = browser.find_element(By.CSS_SELECTOR, ".ass-verdict").text
+    verdict = _text(browser, ".ass-verdict")
     assert verdict == comfort_label(expected)
     assert time.monotonic() - t0 < 60, json.dumps({"seconds": time.monotonic() - t0})
 
