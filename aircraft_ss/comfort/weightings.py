@@ -6,12 +6,9 @@ import math
 from collections.abc import Mapping
 from types import MappingProxyType
 
-import control
 import numpy as np
-from scipy import optimize, signal
 
 from .._checks import positive, time_grid
-from ..algorithms.fastresponse import foh_step
 
 __all__ = ['weighting_sections', 'WEIGHTINGS', 'weighting', 'band_of_max_sensitivity', 'weighted_response',
            'running_rms']
@@ -146,6 +143,8 @@ def weighting(name="Wk"):
     >>> print(round(abs(W(2j * np.pi * 1.0)), 3))   # table: 0.482
     0.482
     """
+    import control
+
     name = _canonical_name(name)
     W = control.tf(1.0, 1.0)
     for num, den in weighting_sections(name):
@@ -199,6 +198,8 @@ def band_of_max_sensitivity(name="Wk", level=1.0):
     >>> print(f"{lo:.2f} Hz to {hi:.2f} Hz")
     4.31 Hz to 9.60 Hz
     """
+    from scipy import optimize
+
     name = _canonical_name(name)
     level = positive("level", level, "(gain)")
 
@@ -273,6 +274,10 @@ def _poles_residues(name):
 def _foh_filter(name, dt, a):
     """Response from rest of a weighting to the piecewise-linear input
     through the samples ``a`` (exact, mode by mode)."""
+    from scipy import signal
+
+    from ..algorithms.expint import foh_step
+
     poles, residues, d = _poles_residues(name)
     y = d * a
     # x[k+1] = e x[k] + beta0 u[k] + beta1 u[k+1], x[0] = 0: the step of fastresponse
@@ -344,6 +349,8 @@ def weighted_response(t, a, weighting="Wk"):
     >>> print(round(float(np.max(np.abs(steady))), 3))   # |Wk(6.3 Hz)|
     1.054
     """
+    import control
+
     name = _canonical_name(weighting, "weighting")
     t, dt = time_grid("t", t)
     a = _check_signal(a, t.size)
@@ -412,6 +419,8 @@ def running_rms(t, a_w, tau=1.0):
     >>> print(round(float(r.outputs.max()), 4), round(float(r.time[0]), 3))
     1.4142 1.0
     """
+    import control
+
     tau = positive("tau", tau, "s")
     t, _ = time_grid("t", t, minimum_duration=tau)
     x = _check_signal(a_w, t.size, "a_w")

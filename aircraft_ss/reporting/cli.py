@@ -11,7 +11,6 @@ import sys
 from pathlib import Path
 
 from ..exceptions import ModelError
-from ..model.shipped import load_model, paper_model, paper_results
 from ..model.variants import VARIANTS
 
 #: Fastest ground speed a command accepts (m/s): the speed of sound at sea level
@@ -59,6 +58,8 @@ def check_args(args) -> str | None:
 
 
 def _model(args):
+    from ..model.shipped import load_model, paper_model
+
     if getattr(args, "model", None) is not None:
         if not args.model.strip():
             raise ModelError("--model: empty file name; leave --model out for the paper model")
@@ -111,6 +112,8 @@ def cmd_modes(args) -> int:
     int
         Exit status, 0.
     """
+    from ..model.shipped import paper_results
+
     model = _model(args)
     reference = None
     if args.variant == "full" and args.model is None:
@@ -188,6 +191,7 @@ def cmd_report(args) -> int:
     int
         Exit status, 0.
     """
+    from ..model.shipped import load_model
     from .report import write_report
 
     def progress(line: str) -> None:
@@ -243,6 +247,7 @@ def cmd_comfort(args) -> int:
     0
     """
     from ..comfort.verdict import comfort_verdict
+    from ..model.shipped import load_model, paper_model
 
     model = load_model(args.model, "full") if getattr(args, "model", None) is not None else paper_model()
     name = getattr(args, "occupant", None)
