@@ -165,7 +165,11 @@ def profiles(draw):
 def test_random_profiles_are_read_back_at_their_samples(p):
     np.testing.assert_array_equal(p.height_at(p.distance), p.height)
     mid = p.distance[:-1] + p.spacing / 2
-    np.testing.assert_allclose(p.height_at(mid), (p.height[:-1] + p.height[1:]) / 2, atol=1e-15)
+    # the interpolation weight (x - x_k) / (x_k+1 - x_k) rounds to about n eps (x up to n samples
+    # of spacing), times the step in height it weighs
+    step = np.abs(np.diff(p.height)).max(initial=0.0)
+    tol = 4 * np.finfo(float).eps * len(p.distance) * step + 1e-300
+    np.testing.assert_allclose(p.height_at(mid), (p.height[:-1] + p.height[1:]) / 2, rtol=0, atol=tol)
 
 
 _PLANT = None
@@ -225,5 +229,9 @@ def test_a_stiff_beam_converges_to_its_rigid_counterpart(n_el, length, mpl, a, b
         desc = parse_description(text, "<beam>")
         flexible = Model(desc).modes().omega
         rigid = Model(rigid_counterpart(desc)).modes().omega
-    # the rigid model's modes are the beam's below its bending (to (omega / omega_bend)^2)
-    np.testing.assert_allclose(flexible[:rigid.size], rigid, rtol=1e-3)
+    # the rigid model's modes are the beam's below its bending, to (omega / omega_bend)^2
+    # (omega_bend: the first mode the rigid model does not have)
+    bend = flexible[rigid.size]
+    assert bend > 3 * rigid.max()
+    rel = np.abs(flexible[:rigid.size] - rigid) / rigid
+    assert np.all(rel <= 2 * (rigid / bend) ** 2 + 1e-9), (rel, (rigid / bend) ** 2)
