@@ -70,7 +70,8 @@ def test_floors_name_every_case_and_only_cases(bench):
         assert set(table) <= set(bench.CASES)
         assert all(value > 0 for value in table.values())
     assert set(floors["full"]) == set(bench.CASES)
-    assert set(floors["quick"]) == set(bench.CASES) - {"taxi_solve_ivp"}   # full size only
+    # full size only: solve_ivp, the whole report, the nonlinear roughness run
+    assert set(floors["quick"]) == set(bench.CASES) - {"taxi_solve_ivp", "report", "roughness_nonlinear"}
 
 
 def test_readme_speed_table_is_the_recorded_json(bench):

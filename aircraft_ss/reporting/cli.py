@@ -54,6 +54,9 @@ def check_args(args) -> str | None:
     if speed is not None and not (math.isfinite(speed) and 0 < speed <= MAX_SPEED):
         return (f"--speed: {speed!r} m/s is not a ground speed (give a finite speed > 0 and at "
                 f"most {MAX_SPEED:g} m/s, the speed of sound at sea level)")
+    workers = getattr(args, "workers", None)
+    if workers is not None and not 1 <= workers <= 64:
+        return f"--workers: {workers!r} is not a number of processes (give 1 to 64)"
     return None
 
 
@@ -207,12 +210,13 @@ def cmd_report(args) -> int:
         except ValueError:
             raise ValueError(f"--band: expected 'auto', 'all' or a frequency in Hz, got {band!r}") from None
     dt = getattr(args, "dt", None)
+    workers = getattr(args, "workers", None)
     if getattr(args, "model", None) is not None:
         index = write_report(args.out, force=args.force, model=load_model(args.model, "full"),
-                             progress=progress, dt=dt, band=band)
+                             progress=progress, dt=dt, band=band, workers=workers)
         print(f"wrote the report on {args.model}: {index}")
         return 0
-    index = write_report(args.out, force=args.force, progress=progress, dt=dt, band=band)
+    index = write_report(args.out, force=args.force, progress=progress, dt=dt, band=band, workers=workers)
     print(f"wrote the reproduction report: {index}")
     return 0
 
@@ -391,6 +395,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--band", default="auto",
                    help="modes the time runs keep: 'auto' (default: residualise those above the "
                         "larger of 80 Hz and 1/(10 dt)), a frequency in Hz, or 'all'")
+    p.add_argument("--workers", type=int, default=None,
+                   help="processes computing the sections side by side (1: in this process); "
+                        "default the smaller of 2 and the number of cores")
     p.set_defaults(func=cmd_report)
 
     add_comfort_parser(sub)

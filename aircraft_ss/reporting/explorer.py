@@ -26,7 +26,7 @@ occupant's masses. Speed and roughness class have their own controls.
 
 The figures are small SVG drawings made here from the computed arrays, so an
 update costs the computation and a few kilobytes of text, and no figure
-rendering on the kernel (``benchmarks/bench_explorer.py`` times it).
+rendering on the kernel (``benchmarks/run.py`` times 20 updates, its ``explorer`` case).
 ipywidgets is the optional ``[explore]`` extra, imported when an explorer is
 made.
 """

@@ -52,7 +52,7 @@ from ..model.core import Model
 from ..model.shipped import paper_model, paper_results
 from ..model.variants import make_variant
 from ._safe_io import DirectoryHandle, UnsafeWriteError, check_directory
-from .sections import SectionSkipped, _section_flexible, _section_mass, _section_nonlinear
+from .sections import SectionSkipped, _section_flexible, _section_mass, _section_nonlinear, _section_speed
 
 __all__ = ["write_report", "ReportError", "MANIFEST", "comfort_summary_markdown"]
 
@@ -649,12 +649,118 @@ def _section_errata(w: _Writer) -> str:
 SECTIONS: list[Callable[[_Writer], str]] = [
     _section_table2, _section_mass, _section_free_vibration, _section_modes, _section_poles,
     _section_transmissibility, _section_comfort, _section_active, _section_errata,
-    _section_flexible, _section_nonlinear,
+    _section_flexible, _section_nonlinear, _section_speed,
 ]
 
 
+#: The order in which a pool starts the sections: the longest first, so that two workers finish together.
+_LONGEST_FIRST = ("nonlinear", "active", "flexible", "free_vibration", "transmissibility", "comfort",
+                  "poles", "modes", "errata", "table2", "mass", "speed")
+
+
+def _section_name(section) -> str:
+    return section.__name__.removeprefix("_section_").replace("_", " ")
+
+
+class _Collector(_Writer):
+    """A section's writer in a worker process: it keeps the files for the parent to write."""
+
+    def __init__(self, subject: _Subject, dt, band):
+        self.subject, self.dt, self.band = subject, dt, band
+        self.collected: list[tuple[str, bytes]] = []
+
+    def _write(self, name: str, data: bytes) -> None:
+        self.collected.append((name, data))
+
+
+_FORKED: dict = {}   # what a forked worker inherits: the subject and the run's settings
+
+
+def _run_section(k: int):
+    """Section ``k`` in a worker: (Markdown, reason it was left out or None, files, time in s)."""
+    import contextlib
+
+    from ..algorithms.blasthreads import blas_threads
+
+    state = _FORKED
+    w = _Collector(state["subject"], state["dt"], state["band"])
+    t0 = time.perf_counter()
+    # side by side, each worker's BLAS gets its share of the cores (threads waiting for each other otherwise)
+    shared = blas_threads(state["threads"]) if state["threads"] else contextlib.nullcontext()
+    try:
+        with shared:
+            part, why = SECTIONS[k](w), None
+    except SectionSkipped as reason:
+        part, why = "", str(reason)
+    return part, why, w.collected, time.perf_counter() - t0
+
+
+def _workers(workers) -> int:
+    """Worker processes for the sections: 1 (in this process) unless ``fork`` is available."""
+    import multiprocessing
+
+    if workers is None:
+        workers = min(2, os.cpu_count() or 1)
+    if isinstance(workers, bool) or not isinstance(workers, (int, np.integer)) or workers < 1:
+        raise ValueError(f"workers must be a whole number >= 1, got {workers!r}")
+    if "fork" not in multiprocessing.get_all_start_methods():
+        return 1
+    return int(workers)
+
+
+def _run_sections(w: _Writer, workers: int, progress) -> dict:
+    """Every section's result by its index, in this process or in ``workers`` forked ones.
+
+    Each section's files are written (in this process) as soon as it ends.
+    """
+    n = len(SECTIONS)
+
+    def finish(k, result):
+        for name, data in result[2]:     # written as each section ends: a failed run keeps the others
+            w._write(name, data)
+        if progress is not None:
+            how = f"left out: {result[1]}" if result[1] is not None else f"{result[3]:.1f} s"
+            progress(f"[{k + 1}/{n}] {_section_name(SECTIONS[k])} ({how})")
+
+    _FORKED.update(subject=w.subject, dt=w.dt, band=w.band,
+                   threads=None if workers == 1 else max(1, (os.cpu_count() or 1) // workers))
+    done = {}
+    try:
+        if workers == 1:
+            for k in range(n):
+                done[k] = _run_section(k)
+                finish(k, done[k])
+            return done
+        import multiprocessing
+        from concurrent.futures import ProcessPoolExecutor, as_completed
+
+        rank = {name: i for i, name in enumerate(_LONGEST_FIRST)}
+        order = sorted(range(n), key=lambda k: rank.get(SECTIONS[k].__name__.removeprefix("_section_"), -1))
+        with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("fork")) as pool:
+            futures = {pool.submit(_run_section, k): k for k in order}
+            failed = None
+            for future in as_completed(futures):
+                if future.cancelled():
+                    continue
+                k = futures[future]
+                try:
+                    done[k] = future.result()
+                except BaseException as exc:   # the first failure: start no other section, keep the running ones'
+                    failed = failed or exc
+                    for other in futures:
+                        other.cancel()
+                    continue
+                finish(k, done[k])
+        if failed is not None:
+            raise failed
+        return done
+    finally:
+        _FORKED.clear()
+
+
 def write_report(out, force: bool = False, progress: Callable[[str], None] | None = None, *,
-                 model: Model | None = None, dt: float | None = None, band="auto") -> Path:
+                 model: Model | None = None, dt: float | None = None, band="auto",
+                 workers: int | None = None) -> Path:
     """Write the paper-reproduction report (or the report on another model) into a directory.
 
     Parameters
@@ -681,6 +787,10 @@ def write_report(out, force: bool = False, progress: Callable[[str], None] | Non
         80 Hz and ``1 / (10 dt)``; a frequency (Hz); None keeps every mode.
         The index states what was used; a section that does not apply to
         the model is listed there with the reason.
+    workers : int, optional
+        Processes that compute the sections side by side (forked, where the
+        platform can fork; elsewhere one); default the smaller of 2 and the
+        number of cores. The files and the index do not depend on it.
 
     Returns
     -------
@@ -709,27 +819,21 @@ def write_report(out, force: bool = False, progress: Callable[[str], None] | Non
         dt = float(dt)
         if not dt > 0:
             raise ValueError(f"dt must be > 0 s, got {dt!r}")
+    workers = _workers(workers)
     w = _Writer(out, force, planned=report_files(model))
     w.subject = subject
     w.dt, w.band = dt, band
     skipped = []
     try:
         with matplotlib.rc_context({"figure.max_open_warning": 0}):
+            done = _run_sections(w, workers, progress)
             parts = []
-            for k, section in enumerate(SECTIONS, 1):
-                t0 = time.perf_counter()
-                name = section.__name__.removeprefix("_section_").replace("_", " ")
-                try:
-                    part = section(w)
-                except SectionSkipped as why:
-                    skipped.append((name, str(why)))
-                    part = ""
-                if part:
+            for k, section in enumerate(SECTIONS):
+                part, why, _, _ = done[k]
+                if why is not None:
+                    skipped.append((_section_name(section), why))
+                elif part:
                     parts.append(part)
-                if progress is not None:
-                    said = f"left out: {skipped[-1][1]}" if skipped and skipped[-1][0] == name \
-                        else f"{time.perf_counter() - t0:.1f} s"
-                    progress(f"[{k}/{len(SECTIONS)}] {name} ({said})")
     except BaseException:
         w.close(complete=False)   # a failed run still owns what it wrote: a rerun may replace it
         raise

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import time
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -173,8 +172,6 @@ def _section_nonlinear(w: _Writer) -> str:
     active = _nonlinear_active(plant) if model.actuators else {
         "caption": "No gear actuator (no `actuator` on a strut link): no active gear on the nonlinear plant.",
         "rows": []}
-    speed = _nonlinear_speed(plant) if w.subject.paper else {
-        "caption": "(The integrators' speed is measured on the paper model's report only.)", "rows": []}
     w.text("nonlinear_gear.md", "\n".join([
         "# Nonlinear gear: landings and the limits of the linear model", "",
         "Landings (lift equal to weight, gear extended, tyres unloaded at touchdown):", "", *rows, "",
@@ -183,7 +180,7 @@ def _section_nonlinear(w: _Writer) -> str:
         "Landings, nonlinear against the linear `landing_impact`:", "",
         "```", sinks.text(), "```", "",
         active["caption"], "", *active["rows"], "",
-        speed["caption"], "", *speed["rows"], ""]))
+        "The integrators' speed is in the report's Speed section (`benchmarks/run.py`).", ""]))
     fig, axes = plt.subplots(1, 3, figsize=(14, 4))
     bumps.plot(ax=axes[0])
     axes[0].set_title("1-cosine bump at 20 m/s", fontsize="medium")
@@ -205,52 +202,8 @@ def _section_nonlinear(w: _Writer) -> str:
         f"5 m 1-cosine bump at 20 m/s {limit(bumps, 'm')}; in landings {limit(sinks, 'm/s')}. "
         "Tables: [nonlinear_gear.md](nonlinear_gear.md).", "",
         active["caption"], "", *active["rows"], "",
-        speed["caption"], "", *speed["rows"], "",
+        "The integrators' speed against `solve_ivp`: the Speed section.", "",
         "![nonlinear gear](nonlinear_gear.png)", ""])
-
-
-def _nonlinear_speed(plant) -> dict:
-    """Wall time per simulated second of a class C taxi, by method, against ``solve_ivp``."""
-    from ..excitation import profiles as runway
-    from ..nonlinear._kernels import compiled
-    from ..nonlinear.integrators import integrate
-    from ..nonlinear.scenarios import runway_inputs, taxi_reference
-
-    V, dt, T, T_ref = 20.0, 1e-3, 10.0, 0.1
-    rough = runway.iso8608("C", V * T + 20.0, seed=1)
-
-    def inputs(duration):
-        th = np.arange(2 * int(round(duration / dt)) + 1) * dt / 2
-        return runway_inputs(plant, rough, V * th, V)[0][:, None]
-
-    y0 = np.zeros((1, 2 * plant.model.n))
-    cases = [("waveform, numpy", "waveform", "numpy", T)]
-    if compiled("etdrk4") is not None:
-        cases.append(("ETDRK4, compiled kernel", "etdrk4", "numba", T))
-    cases += [("ETDRK4, numpy", "etdrk4", "numpy", 1.0), ("RK4, numpy", "rk4", "numpy", 1.0)]
-    t_ref = np.arange(int(round(T_ref / dt)) + 1) * dt
-    start = time.perf_counter()
-    ref = taxi_reference(plant, rough, V, t_ref)
-    per_ref = (time.perf_counter() - start) / T_ref
-    R_ref = inputs(T_ref)
-    xdd_ref, q_ref = plant.accelerations(ref, *runway_inputs(plant, rough, V * t_ref, V))
-    rows = ["| method (1 ms) | wall time per simulated second (s) | x `solve_ivp` | strut load, "
-            f"largest difference over peak in the first {T_ref:g} s |", "|---|---:|---:|---:|"]
-    for name, method, engine, duration in cases:
-        integrate(plant, y0, dt, inputs(0.01), method=method, engine=engine)  # compile, set up
-        R = inputs(duration)
-        start = time.perf_counter()
-        integrate(plant, y0, dt, R, method=method, engine=engine)
-        per = (time.perf_counter() - start) / duration
-        Y = integrate(plant, y0, dt, R_ref, method=method, engine=engine)[:, 0]
-        _, q = plant.accelerations(Y, *runway_inputs(plant, rough, V * t_ref, V))
-        err = np.abs(q[4] - q_ref[4]).max() / np.abs(q_ref[4]).max()
-        rows.append(f"| {name} | {per:.3g} | {per_ref / per:.0f} | {err:.1e} |")
-    caption = (f"Speed, measured in this run (shared machines vary): a taxi over ISO 8608 class C at "
-               f"{V:g} m/s, each method over {T:g} s or 1 s, `solve_ivp` (RK45, rtol 1e-8) over "
-               f"{T_ref:g} s ({per_ref:.3g} s per simulated second); `benchmarks/run.py` "
-               "times 60 s runs:")
-    return {"caption": caption, "rows": rows}
 
 
 def _nonlinear_active(plant) -> dict:
@@ -312,3 +265,18 @@ def _flexible_transmissibility_figure(model):
     ax.grid(True, which="both")
     ax.legend()
     return fig
+
+
+def _section_speed(w: _Writer) -> str:
+    """The recorded benchmark run: how fast the methods of this report are, against their counterparts."""
+    from .speed import recorded_benchmarks, speed_table
+
+    results = recorded_benchmarks()
+    if results is None:
+        raise SectionSkipped("no recorded benchmark run in this installation "
+                             "(aircraft_ss/data/benchmarks.json; `python benchmarks/run.py` writes it)")
+    return "\n".join([
+        "## Speed", "",
+        "Not timed by this report (a report's run is no benchmark): the table is the recorded run of "
+        "`python benchmarks/run.py`, shipped with the package. Rerun that script in a source checkout "
+        "to measure this machine.", "", speed_table(results), ""])

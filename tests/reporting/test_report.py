@@ -121,3 +121,48 @@ def test_manifest_lists_exactly_the_planned_files_and_is_complete(report):
     assert manifest["complete"] is True
     assert set(manifest["files"]) == set(report_files()) == set(FILES) - {MANIFEST}
     assert not [p.name for p in report.iterdir() if p.name.endswith(".tmp")]
+
+
+def test_sections_side_by_side_write_the_same_report(report, tmp_path):
+    """One process or two forked ones: the same files, byte for byte (figures included)."""
+    from aircraft_ss.reporting.report import report_files
+
+    out = tmp_path / "one"
+    write_report(out, workers=1)
+    assert sorted(p.name for p in out.iterdir()) == sorted([*report_files(), MANIFEST])
+    for name in report_files():
+        assert (out / name).read_bytes() == (report / name).read_bytes(), name
+
+
+def test_a_failed_section_among_workers_keeps_the_others_files(tmp_path, monkeypatch):
+    from aircraft_ss.reporting import report as report_module
+
+    def broken(w):
+        raise RuntimeError("section failed")
+
+    monkeypatch.setattr(report_module, "SECTIONS", [report_module._section_table2, broken,
+                                                     report_module._section_mass])
+    with pytest.raises(RuntimeError, match="section failed"):
+        write_report(tmp_path / "rep", workers=2)
+    assert json_manifest(tmp_path / "rep")["complete"] is False
+
+
+def test_workers_must_be_a_count(tmp_path):
+    for bad in (0, -1, 1.5, True, "2"):
+        with pytest.raises(ValueError, match="workers"):
+            write_report(tmp_path / "rep", workers=bad)
+    assert not (tmp_path / "rep").exists()          # refused before anything is written
+    assert main(["report", "--out", str(tmp_path / "cli"), "--workers", "0"]) == 2
+
+
+def test_speed_section_is_the_recorded_run_not_a_timing(report):
+    from aircraft_ss.reporting.speed import recorded_benchmarks, speed_table
+
+    index = (report / "index.md").read_text()
+    assert "## Speed" in index and speed_table(recorded_benchmarks()) in index
+
+
+def json_manifest(out):
+    import json
+
+    return json.loads((out / MANIFEST).read_text())

@@ -59,13 +59,12 @@ def test_the_flexible_figure_agrees_with_the_rigid_fuselage_below_bending():
 
 
 def test_the_landing_rows_grow_with_the_sink_rate(monkeypatch):
-    # the active-gear and speed parts are studies of their own (and a benchmark): left out here
+    # the active-gear part is a study of its own: left out here
     monkeypatch.setattr(sections, "_nonlinear_active", lambda plant: {"caption": "ACTIVE", "rows": []})
-    monkeypatch.setattr(sections, "_nonlinear_speed", lambda plant: {"caption": "SPEED", "rows": []})
     w = _Writer(_Subject(None))
     md = sections._section_nonlinear(w)
     assert set(w.files) == {"nonlinear_gear.md", "nonlinear_gear.png"}
-    assert md.startswith("## Nonlinear gear") and "ACTIVE" in md and "SPEED" in md
+    assert md.startswith("## Nonlinear gear") and "ACTIVE" in md and "Speed section" in md
     rows = [line for line in md.splitlines() if re.match(r"\| [123] \|", line)]
     assert len(rows) == 3
     cells = [[c.strip() for c in row.strip("|").split("|")] for row in rows]
