@@ -20,6 +20,7 @@ _EXPORTS = {
     'foh_step': '.expint',
     'COND_MAX': '.fastresponse',
     'AGREEMENT': '.fastresponse',
+    'FLEXIBLE_AGREEMENT': '.fastresponse',
     'NEAR_POLE': '.fastresponse',
     'SPREAD': '.fastresponse',
     'ModalForm': '.fastresponse',

@@ -36,6 +36,7 @@ from .expint import foh_step
 __all__ = [
     "COND_MAX",
     "AGREEMENT",
+    "FLEXIBLE_AGREEMENT",
     "NEAR_POLE",
     "SPREAD",
     "ModalForm",
@@ -73,7 +74,16 @@ COND_MAX = 1.0e5
 #:   9.9e4 rad/s, the one at 86.7 rad/s with damping ratio 1.3e-5) the
 #:   modal route put one acceleration channel 5 % off where python-control
 #:   and ``method='solve'`` agree to 1e-13; its backward error is tiny, so it
-#:   is not detected. Use ``method='solve'`` for such models;
+#:   is not detected. Use ``method='solve'`` for such models. Known
+#:   exception, bounded: on the shipped flexible plant (92 states, poles from
+#:   0.1 Hz to 2.6 kHz, stiff beam elements in the acceleration outputs) the
+#:   modal route is within :data:`FLEXIBLE_AGREEMENT` (5e-8) of each
+#:   channel's own peak against an iteratively refined LU solve, where
+#:   python-control is within 2e-9. The worst channel (3e-8) is roll from the
+#:   nose-gear actuator, about 2e-9 of the roll row's largest magnitude: the
+#:   eigenvectors are accurate normwise, so a nearly vanishing channel is
+#:   resolved to its row's scale rather than its own. Use ``method='solve'``
+#:   where such a channel matters to 1e-9 (``tests/algorithms/test_fastresponse.py``);
 #: * :func:`modal_forced_response`: ``|y_i - y_control,i| <= (AGREEMENT +
 #:   SPREAD * eps * max|lam| / min|lam|) * scale_i`` per output, normwise:
 #:   ``scale_i = (|C| |Tb| 1)_i max_t ||Tb^-1 x(t)||_inf + max_t (|D| |u|)_i``
@@ -90,6 +100,8 @@ COND_MAX = 1.0e5
 #:   state where python-control's matrix exponential loses nothing. On the
 #:   paper model and its perturbations 1e-11 normwise is typical.
 AGREEMENT = 1.0e-9
+#: The bound that holds instead on the shipped flexible plant (see :data:`AGREEMENT`).
+FLEXIBLE_AGREEMENT = 5.0e-8
 NEAR_POLE = 1.0e4
 SPREAD = 1.0e2
 

@@ -605,3 +605,49 @@ def test_auto_switches_to_python_control_beyond_the_eigenvalue_spread_it_resolve
     from aircraft_ss import paper_model
 
     assert eigenvalue_spread(paper_model().to_statespace().poles()) < SPREAD_MAX
+
+
+def _refined_frequency_response(sys, omega):
+    """H(jw) by LU with iterative refinement, residuals in extended precision (a reference)."""
+    A, B, C, D = (np.asarray(M, dtype=float) for M in (sys.A, sys.B, sys.C, sys.D))
+    n = A.shape[0]
+    AL, BL, CL = (M.astype(np.longdouble) for M in (A, B, C))
+    H = np.empty((C.shape[0], B.shape[1], len(omega)), dtype=complex)
+    for k, w in enumerate(omega):
+        M = 1j * w * np.eye(n) - A
+        ML = 1j * np.longdouble(w) * np.eye(n, dtype=np.clongdouble) - AL
+        X = np.linalg.solve(M, B).astype(np.clongdouble)
+        for _ in range(4):
+            X = X + np.linalg.solve(M, (BL - ML @ X).astype(complex))
+        H[:, :, k] = (CL @ X + D).astype(complex)
+    return H
+
+
+def test_frequency_response_on_the_flexible_plant_meets_its_documented_exception():
+    """The documented exception of AGREEMENT: the shipped flexible plant (92 states, 0.1 Hz to 2.6 kHz).
+
+    Against an iteratively refined LU solve (residuals in extended precision)
+    the modal route is within FLEXIBLE_AGREEMENT (5e-8) of each channel's own
+    peak there, worst (about 3e-8) on roll from the nose-gear actuator, a
+    channel about 2e-9 of the roll row's largest (the cabin's occupants make
+    the model slightly asymmetric), and within AGREEMENT of its own peak on
+    most channels; python-control's LU solve is within 2e-9 everywhere.
+    """
+    from aircraft_ss.algorithms.fastresponse import AGREEMENT, FLEXIBLE_AGREEMENT
+    from aircraft_ss.model import flexible_model
+
+    sys = flexible_model().to_statespace()
+    omega = 2 * np.pi * np.geomspace(0.01, 100.0, 25)
+    ref = _refined_frequency_response(sys, omega)
+    ours = np.asarray(modal_frequency_response(sys, omega, squeeze=False).complex)
+    theirs = np.asarray(control.frequency_response(sys, omega, squeeze=False).complex)
+    peak = np.abs(ref).max(axis=-1)
+    size = peak.max(axis=1, keepdims=True) * peak.max(axis=0, keepdims=True) / peak.max()
+    scale = np.maximum(peak, 1e-3 * size)                 # the per-channel measure of the docs
+    own = np.abs(ours - ref).max(axis=-1) / scale
+    assert own.max() <= FLEXIBLE_AGREEMENT
+    assert own.max() > AGREEMENT                          # the exception is real: the docs say so
+    assert np.mean(own <= AGREEMENT) > 0.8                # most channels meet the general promise
+    i, j = np.unravel_index(np.argmax(own), own.shape)
+    assert peak[i, j] < 1e-6 * peak[i].max()              # the worst is a nearly vanishing channel
+    assert (np.abs(theirs - ref).max(axis=-1) / scale).max() < 2e-9
