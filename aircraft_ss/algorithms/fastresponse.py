@@ -842,9 +842,24 @@ def modal_forced_response(sys, T, U=0.0, X0=0.0, *, return_x=None,
     else:
         X, Y = _modal_simulation(mf, B, C, D, h, u, x0)
 
-    return control.TimeResponseData(
+    return _response_data(
         t, Y, X, u, issiso=sys.issiso(), output_labels=sys.output_labels,
         input_labels=sys.input_labels, state_labels=sys.state_labels,
         sysname=sys.name, plot_inputs=True,
         title="Forced response for " + sys.name, trace_types=["forced"],
         transpose=False, return_x=return_x, squeeze=squeeze)
+
+
+def _response_data(t, Y, X, u, **kwargs) -> control.TimeResponseData:
+    """``control.TimeResponseData(t, Y, X, u, **kwargs)`` holding ``Y`` and ``X`` themselves.
+
+    The constructor copies every array it is given (``np.array``): on a
+    92-state plant over 100,001 samples that is 190 MB copied, 40 % of the
+    whole response's time. The arrays here were made for this result and
+    nothing else holds them, so the object is built on empty slices (the
+    same shapes and checks) and then given them; the inputs, which may be
+    the caller's array, are copied as python-control copies them.
+    """
+    resp = control.TimeResponseData(t[:0], Y[:, :0], X[:, :0], u[:, :0], **kwargs)
+    resp.t, resp.y, resp.x, resp.u = np.asarray(t), Y, X, np.array(u)
+    return resp

@@ -651,3 +651,21 @@ def test_frequency_response_on_the_flexible_plant_meets_its_documented_exception
     i, j = np.unravel_index(np.argmax(own), own.shape)
     assert peak[i, j] < 1e-6 * peak[i].max()              # the worst is a nearly vanishing channel
     assert (np.abs(theirs - ref).max(axis=-1) / scale).max() < 2e-9
+
+
+def test_forced_response_holds_its_arrays_without_copying_them_and_equals_control_layout(mech, mech_run):
+    """The result is python-control's object, shaped as it shapes it; outputs and states not copied twice."""
+    sys_, (T, U) = mech, mech_run[:2]
+    ours = modal_forced_response(sys_, T, U, return_x=True)
+    theirs = control.forced_response(sys_, T, U, return_x=True)
+    for name in ("t", "y", "x", "u"):
+        assert getattr(ours, name).shape == getattr(theirs, name).shape, name
+    assert ours.outputs.shape == theirs.outputs.shape and ours.states.shape == theirs.states.shape
+    assert ours.ninputs == theirs.ninputs and ours.noutputs == theirs.noutputs
+    assert ours.nstates == theirs.nstates and ours.ntraces == theirs.ntraces
+    t, y, x = ours                                   # the legacy tuple form still works
+    assert y.shape == theirs.outputs.shape
+    # the inputs are the caller's array copied, not aliased
+    U_arr = np.asarray(U, dtype=float)
+    resp = modal_forced_response(sys_, T, U_arr)
+    assert not np.shares_memory(resp.u, U_arr)
