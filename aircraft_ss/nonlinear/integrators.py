@@ -492,14 +492,35 @@ def _compiled_run(kernel, method, plant, y0, dt, R, RD, lift, U):
     n = plant.model.n
     N = (R.shape[0] - 1) // 2
     B = y0.shape[0]
-    R = np.ascontiguousarray(R, dtype=float)
-    RD = np.ascontiguousarray(RD, dtype=float)
+    g = len(plant.laws)
+    R = np.ascontiguousarray(np.broadcast_to(R, (R.shape[0], B, R.shape[2])), dtype=float)
+    RD = np.ascontiguousarray(np.broadcast_to(RD, (RD.shape[0], B, RD.shape[2])), dtype=float)
     LIFT = np.zeros(R.shape[:2]) if lift is None else np.ascontiguousarray(
         np.broadcast_to(np.asarray(lift, dtype=float), R.shape[:2]))
-    Bu = plant._Bu if U is not None else np.zeros((n, 0))
-    U = np.zeros(R.shape[:2] + (0,)) if U is None else np.ascontiguousarray(U, dtype=float)
+    na = len(plant.model.actuators) if U is not None else 0
+    U = np.zeros(R.shape[:2] + (0,)) if U is None else np.ascontiguousarray(
+        np.broadcast_to(np.asarray(U, dtype=float), R.shape[:2] + (na,)))
+    out = np.empty((N + 1, B, 2 * n))
+    out[0] = y0
+    X0 = np.ascontiguousarray(y0[:, :n])
+    W0 = np.ascontiguousarray(y0[:, n:] - R[0] @ plant.F.T)
+    if method == "etdrk4":
+        from ._kernels import fused_matrices
+
+        st = _stepper(plant, dt)
+        Pw, Pwr, Pwrd, off, G = gear_projections(plant, 2 * n)
+        if lift is None and na == 0:   # without lift and actuator forces their entries drop out
+            st, EX = _Columns(st, 2 * g), np.zeros(R.shape[:2] + (0,))
+        else:
+            EX = np.concatenate([LIFT[..., None], U if na else np.zeros(R.shape[:2] + (len(
+                plant.model.actuators),))], axis=-1)
+        out[0] = np.concatenate([X0, W0], axis=-1)
+        kernel(out[0], R, RD, EX, fused_matrices(st, Pw, Pwr, Pwrd), off, G, np.zeros((2 * g, 0)),
+               0.0, out)
+        out[:, :, n:] += R[::2] @ plant.F.T  # true rates
+        return out
     p = plant._p
-    g = len(plant.laws)
+    Bu = plant._Bu if na else np.zeros((n, 0))
     P = tuple(np.ascontiguousarray(a, dtype=float) for a in (
         plant._A[:, :n], plant._A[:, n:], plant.U_s, plant.U_t, plant.G_s, plant.G_t,
         plant._Bf[:, :g], plant._Bf[:, g:], plant.F, plant._Ar, Bu, plant._c0, plant._eL,
@@ -508,16 +529,66 @@ def _compiled_run(kernel, method, plant, y0, dt, R, RD, lift, U):
         p["c_linear"], p["c_quad_compression"], p["c_quad_rebound"], p["friction"],
         p["friction_velocity"], p["stroke"], p["stop_stiffness"], p["stop_damping"],
         plant._kt, plant._ct, plant._donset))
-    out = np.empty((N + 1, B, 2 * n))
-    out[0] = y0
-    X0 = np.ascontiguousarray(y0[:, :n])
-    W0 = np.ascontiguousarray(y0[:, n:] - R[0] @ plant.F.T)
-    if method == "etdrk4":
-        st = _stepper(plant, dt)
-        M = tuple(np.ascontiguousarray(a, dtype=float) for a in (
-            st.E, st.E2, st.Q, st.f1, st.f2, st.f3, st.Ha, st.Hb, st.Hc))
-        LIN = tuple(np.ascontiguousarray(a[0], dtype=float) for a in _gear_linearisation(plant))
-        kernel(X0, W0, float(dt), R, RD, LIFT, U, out, P, M, LIN)
-    else:
-        kernel(X0, W0, float(dt), R, RD, LIFT, U, out, P)
+    kernel(X0, W0, float(dt), R, RD, LIFT, U, out, P)
     return out
+
+
+class _Columns:
+    """ETDRK4 step matrices with the remainder's entries cut to the first ``p``."""
+
+    def __init__(self, st, p):
+        for name in ("E", "E2", "Ha", "Hb", "Hc"):
+            setattr(self, name, getattr(st, name))
+        for name in ("Q", "f1", "f2", "f3"):
+            setattr(self, name, getattr(st, name)[:p])
+
+
+def gear_projections(plant: GroundPlant, mz):
+    """The gear kinematics as linear maps of the integrators' states, and the gear parameters.
+
+    Parameters
+    ----------
+    plant : GroundPlant
+        One parameter set.
+    mz : int
+        Number of states (``2n``, or more for a closed loop whose first ``2n``
+        states are the plant's ``[x, w]``).
+
+    Returns
+    -------
+    Pw : ndarray, shape (mz, 4 n_gears)
+        Strokes (m), stroke rates (m/s), tyre compressions (m) and their
+        rates (m/s) from the states, less ``off``.
+    Pwr, Pwrd : ndarray, shape (n_ground, 4 n_gears)
+        Their runway-height (m/m) and runway-rate (s/s) parts.
+    off : ndarray, shape (4 n_gears,)
+        Their values at the static equilibrium (m, m/s).
+    G : ndarray, shape (25, n_gears)
+        The gear laws' parameters and linearisations, rows as
+        :data:`aircraft_ss.nonlinear._kernels.GEAR_ROWS`.
+    """
+    n, g = plant.model.n, len(plant.laws)
+    ng = plant.F.shape[1]
+    Us, Ut, Gs, Gt = plant.U_s, plant.U_t, plant.G_s, plant.G_t
+    Pw = np.zeros((mz, 4 * g))
+    Pwr = np.zeros((ng, 4 * g))
+    Pwrd = np.zeros((ng, 4 * g))
+    for j, (U_, G_) in enumerate(((Us, Gs), (Ut, Gt))):
+        c = 2 * j * g
+        Pw[:n, c:c + g] = -U_.T                 # displacement
+        Pwr[:, c:c + g] = G_.T
+        Pw[n:2 * n, c + g:c + 2 * g] = -U_.T    # rate: w + F r
+        Pwr[:, c + g:c + 2 * g] = -(U_ @ plant.F).T
+        Pwrd[:, c + g:c + 2 * g] = G_.T
+    s_eq = np.asarray(plant.s_eq, dtype=float).reshape(-1)
+    d_eq = np.broadcast_to(np.asarray(plant.d_eq, dtype=float).reshape(-1), s_eq.shape)
+    off = np.concatenate([s_eq, np.zeros(g), d_eq, np.zeros(g)])
+    p = plant._p
+    F0, Kq, Cq = (a[0] for a in _gear_linearisation(plant))
+    G = np.array([s_eq, d_eq, p["area"], p["gas_volume"], p["polytropic"],
+                  p["inflation_pressure"] * p["area"], 101_325.0 * p["area"], 0.01 * p["gas_volume"],
+                  p["c_linear"], p["c_quad_compression"], p["c_quad_rebound"], p["friction"],
+                  p["friction_velocity"], p["stroke"], p["stop_stiffness"], p["stop_damping"],
+                  plant._kt, plant._ct, plant._donset,
+                  F0[:g], Kq[:g], Cq[:g], F0[g:], Kq[g:], Cq[g:]], dtype=float)
+    return Pw, Pwr, Pwrd, off, np.ascontiguousarray(G)

@@ -56,3 +56,19 @@ def test_the_kernels_refuse_what_they_do_not_run(plant):
         integrate(stacked, np.zeros((2, 2 * plant.model.n)), 5e-4, R, engine="numba")
     with pytest.raises(ValueError, match="waveform"):
         integrate(plant, np.zeros((2, 2 * plant.model.n)), 5e-4, R, method="waveform", engine="numba")
+
+
+def test_fused_kernel_over_chunks_and_lanes(plant, monkeypatch):
+    """Chunks of steps and groups of runs in lockstep that do not divide the run change nothing."""
+    from aircraft_ss.nonlinear import _kernels
+
+    dt = 5e-4
+    R, lift, U = _inputs(plant, dt, T=0.1)
+    R = np.concatenate([R, 0.5 * R[:, 1:]], axis=1)     # three runs
+    y0 = np.zeros((3, 2 * plant.model.n))
+    slow = integrate(plant, y0, dt, R, method="etdrk4", engine="numpy")
+    monkeypatch.setattr(_kernels, "CHUNK", 37)
+    monkeypatch.setattr(_kernels, "LANES", 2)
+    fast = integrate(plant, y0, dt, R, method="etdrk4", engine="numba")
+    np.testing.assert_allclose(fast, slow, rtol=0, atol=1e-9 * np.abs(slow).max())
+    assert np.abs(slow[:, 2]).max() > 0.1 * np.abs(slow[:, 0]).max()   # every run moves
