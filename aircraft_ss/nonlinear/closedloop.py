@@ -157,7 +157,8 @@ def closed_loop_run_plot(result, *, ax=None, fig=None):
 
 
 def closed_loop_run(plant: GroundPlant, design, profile, speed, duration, dt=1e-3,
-                    limits: ActuatorLimits = ActuatorLimits(), method="auto") -> ClosedLoopRun:
+                    limits: ActuatorLimits = ActuatorLimits(), method="auto",
+                    engine="auto") -> ClosedLoopRun:
     """A taxi run of the nonlinear plant under an active-gear design.
 
     Parameters
@@ -179,8 +180,9 @@ def closed_loop_run(plant: GroundPlant, design, profile, speed, duration, dt=1e-
         filter, near -1.5e5 1/s, then needs about 2e-5 s).
     limits : ActuatorLimits, optional
     method : {"auto", "etdrk4", "rk4", "waveform"}, optional
-        ``"auto"`` (default): the waveform method (the fastest: the closed
-        loop has no compiled kernel); ``run.method`` says which ran.
+        ``"auto"`` (default): the fastest installed: ETDRK4 by its compiled
+        kernel where numba is installed (the ``[fast]`` extra), otherwise
+        the waveform method on numpy; ``run.method`` says which ran.
         ``"etdrk4"``: the closed loop linearised at the static
         equilibrium (plant, sensors, controller and actuator lag) is
         integrated exactly, and what the gear laws and the saturation add
@@ -190,6 +192,13 @@ def closed_loop_run(plant: GroundPlant, design, profile, speed, duration, dt=1e-
         (faster on numpy; windows where the actuators saturate are halved
         and stepped by ETDRK4). ``"rk4"``: the classical RK4 on the whole
         loop.
+    engine : {"auto", "numpy", "numba"}, optional
+        For ``"etdrk4"``: ``"numba"`` runs the compiled kernel of
+        :func:`aircraft_ss.nonlinear.integrate` on the closed loop (the
+        saturations as further remainder entries), ``"numpy"`` the
+        vectorised numpy path; ``"auto"`` (default): numba where installed.
+        Both give the same result to rounding. The other methods run on
+        numpy.
 
     Returns
     -------
@@ -200,8 +209,11 @@ def closed_loop_run(plant: GroundPlant, design, profile, speed, duration, dt=1e-
     ModelError
         If the design's actuators are not the model's.
     ValueError
-        For a step too coarse for the closed loop, or a sampled design whose
-        sample time is not a whole number of steps.
+        For a step too coarse for the closed loop, a sampled design whose
+        sample time is not a whole number of steps, or ``engine="numba"``
+        with a method other than ETDRK4.
+    ImportError
+        For ``engine="numba"`` without numba.
 
     Notes
     -----
@@ -222,12 +234,9 @@ def closed_loop_run(plant: GroundPlant, design, profile, speed, duration, dt=1e-
     T = positive("duration", duration, "s")
     if design.dt:
         return _closed_loop_sampled(plant, design, profile, V, T, dt, limits)
-    if method == "auto":
-        method = "waveform"
+    method, engine = _resolve(method, engine)
     if method in ("etdrk4", "waveform"):
-        return _closed_loop_etd(plant, design, profile, V, T, dt, limits, method)
-    if method != "rk4":
-        raise ValueError(f"method must be one of {', '.join(map(repr, METHODS))}, got {method!r}")
+        return _closed_loop_etd(plant, design, profile, V, T, dt, limits, method, engine)
     dt, N = run_steps(plant, T, dt, "rk4")
     check_resolution(_ground_profiles(plant, profile, 1)[1], V, dt)
     lam = max(np.abs(np.linalg.eigvals(design.closed_loop.A)).max(initial=0.0), 1.0 / limits.lag)
@@ -277,6 +286,26 @@ def closed_loop_run(plant: GroundPlant, design, profile, speed, duration, dt=1e-
     run = ground_runs(plant, f"taxi at {V:g} m/s, design {design.name}", th[::2], Y[:, None],
                       R[::2, None], RDtrue[::2, None], None, U=Uout[:, None], method="rk4 (numpy)")[0]
     return ClosedLoopRun(design.name, run, Uout.T, Cmd.T, limits)
+
+
+def _resolve(method, engine):
+    """The method and engine of a closed-loop run, ``"auto"`` resolved."""
+    from ._kernels import compiled
+
+    if method != "auto" and method not in METHODS:
+        raise ValueError(f"method must be one of {', '.join(map(repr, METHODS))} or 'auto', got {method!r}")
+    if engine not in ("auto", "numpy", "numba"):
+        raise ValueError(f"engine must be 'auto', 'numpy' or 'numba', got {engine!r}")
+    have = compiled("etdrk4") is not None
+    if engine == "numba" and not have:
+        raise ImportError("engine='numba' needs numba (pip install 'aircraft_ss[fast]')")
+    if method == "auto":
+        method = "etdrk4" if engine == "numba" or (engine == "auto" and have) else "waveform"
+    if method != "etdrk4":
+        if engine == "numba":
+            raise ValueError(f"engine='numba' runs the closed loop by ETDRK4, not method={method!r}")
+        return method, "numpy"
+    return method, ("numba" if engine != "numpy" and have else "numpy")
 
 
 def _closed_loop_sampled(plant: GroundPlant, design, profile, V, T, dt, limits):
@@ -341,7 +370,7 @@ def _closed_loop_sampled(plant: GroundPlant, design, profile, V, T, dt, limits):
     return ClosedLoopRun(design.name, run, Uout.T, Cmd.T, limits)
 
 
-def _closed_loop_etd(plant: GroundPlant, design, profile, V, T, dt, limits, method):
+def _closed_loop_etd(plant: GroundPlant, design, profile, V, T, dt, limits, method, engine="numpy"):
     """:func:`closed_loop_run` by ETDRK4 (or the waveform method) about the linearised closed loop."""
     from ..algorithms.expint import ETDRK4, Waveform, jacobians
     from .integrators import etd_matrices, remainder_function
@@ -391,7 +420,10 @@ def _closed_loop_etd(plant: GroundPlant, design, profile, V, T, dt, limits, meth
         return np.concatenate([dF, np.clip(cmd, -Fmax, Fmax) - cmd], axis=-1)
 
     stepper = (Waveform if method == "waveform" else ETDRK4)(Jcl, Jrcl, Jdcl, dt, BNcl)
-    Z = stepper.run(remainder, np.zeros((1, mz)), R, RD, N)[:, 0]
+    if engine == "numba":
+        Z = _compiled_loop(plant, loop, stepper, R, RD, mz, Fmax, dt)
+    else:
+        Z = stepper.run(remainder, np.zeros((1, mz)), R, RD, N)[:, 0]
     # commands at the steps, all at once (the last step's runway rate held)
     RDs = np.concatenate([RD[:, 0], RD[-1:, 0]])
     Rs = R[::2, 0]
@@ -402,8 +434,43 @@ def _closed_loop_etd(plant: GroundPlant, design, profile, V, T, dt, limits, meth
     Y[:, n:] += Rs @ FT
     Uout = Z[:, m + nc:]
     run = ground_runs(plant, f"taxi at {V:g} m/s, design {design.name}", th[::2], Y[:, None],
-                      R[::2], RDtrue[::2, None], None, U=Uout[:, None], method=f"{method} (numpy)")[0]
+                      R[::2], RDtrue[::2, None], None, U=Uout[:, None], method=f"{method} ({engine})")[0]
     return ClosedLoopRun(design.name, run, Uout.T.copy(), Cmd.T.copy(), limits)
+
+
+def _compiled_loop(plant: GroundPlant, loop, stepper, R, RD, mz, fmax, dt):
+    """The closed loop's states at the steps by the compiled ETDRK4 kernel (one run).
+
+    The kernel's remainder is the gear forces' departures (from the gear
+    kinematics, linear maps of the plant's states) and the saturations
+    ``clip(cmd) - cmd`` of the commands, linear maps of the loop's states,
+    the runway and the gear forces' departures; ``loop`` is linear, so its
+    values at unit vectors are those maps.
+    """
+    from ._kernels import compiled, fused_matrices
+    from .integrators import _gear_projections, check_finite
+
+    g, ng = len(plant.laws), R.shape[-1]
+    na = stepper.Q.shape[0] - 2 * g          # the remainder: 2g gear entries, one per actuator
+
+    def unit(k, block):
+        parts = [np.zeros((k, q)) for q in (mz, ng, ng, 2 * g, na)]
+        parts[block] = np.eye(k)
+        return loop(*parts)[1]
+
+    Pw, Pwr, Pwrd, off, G = _gear_projections(plant, mz)
+    Pw = np.hstack([Pw, unit(mz, 0)])
+    Pwr = np.hstack([Pwr, unit(ng, 1)])
+    Pwrd = np.hstack([Pwrd, unit(ng, 2)])
+    CdF = np.ascontiguousarray(unit(2 * g, 3))
+    off = np.concatenate([off, np.zeros(na)])
+    N = RD.shape[0]
+    out = np.empty((N + 1, 1, mz))
+    out[0] = 0.0
+    compiled("etdrk4")(np.zeros((1, mz)), np.ascontiguousarray(R), np.ascontiguousarray(RD),
+                       np.zeros(R.shape[:2] + (0,)), fused_matrices(stepper, Pw, Pwr, Pwrd), off, G, CdF,
+                       float(fmax), out)
+    return check_finite(out, dt)[:, 0]
 
 
 @dataclass(frozen=True, eq=False)
@@ -515,7 +582,8 @@ def nonlinear_comparison_plot(result, *, ax=None, fig=None):
 
 
 def compare_nonlinear(plant: GroundPlant, designs, profile, speed, duration, dt=1e-3,
-                    limits: ActuatorLimits = ActuatorLimits(), method="auto") -> NonlinearComparison:
+                    limits: ActuatorLimits = ActuatorLimits(), method="auto",
+                    engine="auto") -> NonlinearComparison:
     """Every design on the nonlinear plant with actuator limits, beside the linear prediction.
 
     Parameters
@@ -532,6 +600,9 @@ def compare_nonlinear(plant: GroundPlant, designs, profile, speed, duration, dt=
     method : {"auto", "etdrk4", "rk4", "waveform"}, optional
         Integration method of every run (:func:`closed_loop_run`; the
         passive run's ``"auto"`` as :func:`~aircraft_ss.nonlinear.scenarios.taxi_run`).
+    engine : {"auto", "numpy", "numba"}, optional
+        As for :func:`closed_loop_run` (and the passive run's, as for
+        :func:`~aircraft_ss.nonlinear.scenarios.taxi_runs`).
 
     Returns
     -------
@@ -539,7 +610,7 @@ def compare_nonlinear(plant: GroundPlant, designs, profile, speed, duration, dt=
     """
     from ..active.designs import as_design, passive_design
     from ..algorithms.fastresponse import modal_forced_response
-    from .scenarios import taxi_run
+    from .scenarios import taxi_runs
 
     designs = list(designs) if not hasattr(designs, "closed_loop") else [designs]
     if not designs:
@@ -554,7 +625,7 @@ def compare_nonlinear(plant: GroundPlant, designs, profile, speed, duration, dt=
     model = plant.model
     designs = [as_design(d, model) for d in designs]
     seat = f"{model.topology.occupant().seat}_ddot"
-    passive = taxi_run(plant, profile, speed, duration=duration, dt=dt, method=method)
+    passive = taxi_runs(plant, [profile], speed, duration, dt, engine=engine, method=method)[0]
     t = passive.time
     R, _ = runway_inputs(plant, profile, speed * t, speed)
     settle = min(2.0, max(t[-1] - 1.0, 0.0) / 2)
@@ -574,7 +645,7 @@ def compare_nonlinear(plant: GroundPlant, designs, profile, speed, duration, dt=
         resp = modal_forced_response(design.closed_loop, t, R.T)
         return a_w(t, resp.outputs[list(resp.output_labels).index(seat)])
 
-    runs = [closed_loop_run(plant, d, profile, speed, duration, dt, limits, method) for d in designs]
+    runs = [closed_loop_run(plant, d, profile, speed, duration, dt, limits, method, engine) for d in designs]
     return NonlinearComparison(
         tuple(d.name for d in designs), a_w(t, passive.seat_acceleration),
         linear(passive_design(model)),

@@ -508,7 +508,7 @@ def _compiled_run(kernel, method, plant, y0, dt, R, RD, lift, U):
         from ._kernels import fused_matrices
 
         st = _stepper(plant, dt)
-        Pw, Pwr, Pwrd, off, G = gear_projections(plant, 2 * n)
+        Pw, Pwr, Pwrd, off, G = _gear_projections(plant, 2 * n)
         if lift is None and na == 0:   # without lift and actuator forces their entries drop out
             st, EX = _Columns(st, 2 * g), np.zeros(R.shape[:2] + (0,))
         else:
@@ -543,7 +543,7 @@ class _Columns:
             setattr(self, name, getattr(st, name)[:p])
 
 
-def gear_projections(plant: GroundPlant, mz):
+def _gear_projections(plant: GroundPlant, mz):
     """The gear kinematics as linear maps of the integrators' states, and the gear parameters.
 
     Parameters

@@ -71,7 +71,7 @@ def test_etdrk4_closed_loop_equals_rk4_at_a_fine_step(plant, lqr):
 def test_waveform_closed_loop_equals_etdrk4(plant, lqg):
     rough = runway.iso8608("C", 60.0, seed=8608)
     limits = ActuatorLimits(force=10e3)
-    etd = closed_loop_run(plant, lqg, rough, 10.0, 2.0, limits=limits)
+    etd = closed_loop_run(plant, lqg, rough, 10.0, 2.0, limits=limits, method="etdrk4")
     wave = closed_loop_run(plant, lqg, rough, 10.0, 2.0, limits=limits, method="waveform")
     assert etd.saturated > 0.05  # windows where the actuators saturate: halved, then ETDRK4
     a, b = wave.run.seat_acceleration, etd.run.seat_acceleration
@@ -87,3 +87,35 @@ def test_a_step_too_coarse_for_the_closed_loop_is_refused(plant, lqg):
         closed_loop_run(plant, lqg, rough, 10.0, 1.0, method="euler")
     with pytest.raises(ValueError, match="ActuatorLimits.lag"):
         ActuatorLimits(lag=0.0)
+
+
+@pytest.mark.parametrize("which", ["lqr", "lqg"])
+def test_the_compiled_closed_loop_equals_numpy(plant, which, request):
+    """The numba kernel of the closed loop computes what ETDRK4 on numpy computes, saturations included."""
+    pytest.importorskip("numba")
+    design = request.getfixturevalue(which)
+    rough = runway.iso8608("C", 60.0, seed=8608)
+    limits = ActuatorLimits(force=10e3)
+    fast = closed_loop_run(plant, design, rough, 10.0, 1.0, limits=limits, method="etdrk4", engine="numba")
+    slow = closed_loop_run(plant, design, rough, 10.0, 1.0, limits=limits, method="etdrk4", engine="numpy")
+    assert fast.saturated > 0.05                     # the saturation's nonsmooth law is exercised
+    assert (fast.run.method, slow.run.method) == ("etdrk4 (numba)", "etdrk4 (numpy)")
+    a, b = fast.run.seat_acceleration, slow.run.seat_acceleration
+    assert np.abs(a - b).max() <= 1e-9 * np.abs(b).max()
+    assert np.abs(fast.force - slow.force).max() <= 1e-9 * limits.force
+    assert np.abs(fast.command - slow.command).max() <= 1e-9 * np.abs(slow.command).max()
+    assert np.abs(fast.run.peak_strut_load - slow.run.peak_strut_load).max() <= 1e-9 * slow.run.peak_strut_load.max()
+
+
+def test_auto_takes_the_compiled_kernel_only_where_numba_is(plant, lqr, monkeypatch):
+    from aircraft_ss.nonlinear import _kernels
+
+    bump = runway.one_minus_cosine(0.03, 4.0, total_length=20.0)
+    if _kernels.compiled("etdrk4") is not None:
+        assert closed_loop_run(plant, lqr, bump, 10.0, 0.2).run.method == "etdrk4 (numba)"
+    monkeypatch.setattr(_kernels, "compiled", lambda method="rk4": None)   # as without numba
+    assert closed_loop_run(plant, lqr, bump, 10.0, 0.2).run.method == "waveform (numpy)"
+    with pytest.raises(ImportError, match="numba"):
+        closed_loop_run(plant, lqr, bump, 10.0, 0.2, engine="numba")
+    with pytest.raises(ValueError, match="engine"):
+        closed_loop_run(plant, lqr, bump, 10.0, 0.2, engine="fortran")
