@@ -2,7 +2,7 @@
 
 Run from the repository root (numba installed, the ``[fast]`` extra)::
 
-    python benchmarks/bench_kernel.py [--seconds 20] [--runs 16] [--repeats 3]
+    python benchmarks/bench_kernel.py [--seconds 20] [--runs 16] [--repeats 3] [--closed-loop-seconds 5]
 
 A taxi run of the paper model (ISO 8608 class C at 20 m/s, 1 ms steps) by
 the fused kernel (``aircraft_ss.nonlinear._kernels.run_fused``): one run,
@@ -19,6 +19,11 @@ the best rate this machine reaches on it, measured in the same process:
 - the gear laws' transcendental functions (one power and one tanh per gear
   and stage: 4 stages of 3 gears) at their throughput in a tight compiled
   loop.
+
+Then ``closed_loop_run`` of an LQR design saturating at 10 kN over
+``--closed-loop-seconds`` (default 5 s), whole call (step matrices and
+post-processing included): ETDRK4 by the kernel, ETDRK4 on numpy, and the
+waveform method (the default without numba).
 
 Times are CPU times of this process (best of ``--repeats``; the wall times
 are printed too): on a loaded machine the wall time counts the time other
@@ -81,6 +86,8 @@ def main(argv=None):
     ap.add_argument("--seconds", type=float, default=20.0, help="simulated time per run (s)")
     ap.add_argument("--runs", type=int, default=16, help="runs in the batched call")
     ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--closed-loop-seconds", type=float, default=5.0,
+                    help="simulated time of the closed-loop runs (s); 0 skips them")
     ap.add_argument("--out", default=str(HERE / "kernel.json"))
     args = ap.parse_args(argv)
 
@@ -147,6 +154,21 @@ def main(argv=None):
     limit = flops_fused / gemm_rate + n_pairs * pair
     limit_flops_only = flops_fused / gemm_rate
 
+    # the closed loop (an LQR design, saturating at 10 kN) by the kernel, by ETDRK4 on numpy, by waveform
+    closed = {}
+    if args.closed_loop_seconds > 0:
+        from aircraft_ss.active import lqr_design
+        from aircraft_ss.nonlinear import ActuatorLimits, closed_loop_run
+
+        design, lim = lqr_design(plant.model), ActuatorLimits(force=10e3)
+        rough = iso8608("C", V * args.closed_loop_seconds + 50.0, seed=8608)
+        Tc = args.closed_loop_seconds
+        for name, kw in (("numba", dict(method="etdrk4", engine="numba")),
+                         ("numpy", dict(method="etdrk4", engine="numpy")), ("waveform", dict(method="waveform"))):
+            closed_loop_run(plant, design, rough, V, 0.05, limits=lim, **kw)
+            closed[name] = best(lambda kw=kw: closed_loop_run(plant, design, rough, V, Tc, limits=lim, **kw),
+                                1 if name != "numba" else args.repeats)
+
     load1 = load_average()
     rows = [
         ("flops per step, fused (as the kernel multiplies)", f"{flops_fused}"),
@@ -162,6 +184,9 @@ def main(argv=None):
         (f"wall time: kernel 1 run, {T:g} s", f"{one_wall:.3f} s"),
         (f"wall time: kernel {B} runs, {T:g} s each", f"{many_wall:.3f} s"),
     ]
+    for name, (cpu, wall) in closed.items():
+        rows.append((f"closed_loop_run, LQR, {args.closed_loop_seconds:g} s, {name}",
+                     f"{cpu:.3f} s CPU, {wall:.3f} s wall"))
     width = max(len(a) for a, _ in rows)
     print(f"paper model, {N} steps of {dt * 1e3:g} ms, CPU times (best of {args.repeats}):")
     for a, b in rows:
@@ -180,6 +205,8 @@ def main(argv=None):
         "numpy_etdrk4_step_s": numpy_step,
         "ratio_one_run_to_limit": one / limit, "ratio_batched_to_limit": many / limit,
         "wall_one_run_s": one_wall, "wall_batched_s": many_wall,
+        "closed_loop_lqr": {"seconds_simulated": args.closed_loop_seconds,
+                            **{k: {"cpu_s": c, "wall_s": w} for k, (c, w) in closed.items()}},
         "timing": "CPU time of this process, best of repeats",
     }
     Path(args.out).write_text(json.dumps(record, indent=1) + "\n")

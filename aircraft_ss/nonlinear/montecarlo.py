@@ -113,9 +113,10 @@ def monte_carlo_result_plot(result, *, ax=None, fig=None):
 
 def _summaries(plant, profiles, speed, duration, dt, tracks, engine="auto", method="auto"):
     runs = taxi_runs(plant, profiles, speed, duration, dt, tracks, engine, method)
+    comfort = [r.comfort for r in runs]          # a property that filters the run: once each
     return (np.array([r.peak_strut_load for r in runs]), np.array([r.load_factor for r in runs]),
             np.array([r.airborne_time for r in runs]), np.array([r.pilot_peak for r in runs]),
-            np.array([r.comfort.a_w if r.comfort is not None else math.nan for r in runs]))
+            np.array([c.a_w if c is not None else math.nan for c in comfort]))
 
 
 def monte_carlo(plant: GroundPlant, profiles, speed, duration=None, dt=1e-3, tracks=1, batch=16,
