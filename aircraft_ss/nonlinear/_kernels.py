@@ -287,7 +287,7 @@ def _run_fused(Y0, A0, EX, MY, Mu, Ma, Mb, Mc, off, G, CdF, fmax, out, lanes=8):
                 Y0[b0 + l, j] = y[l, j]
 
 
-#: Steps whose runway share :func:`run_fused` computes in one product, and runs it steps in lockstep.
+#: Steps whose runway share :func:`run_fused` computes in one product; runs it steps in lockstep.
 CHUNK, LANES = 1024, 8
 
 
