@@ -237,7 +237,12 @@ class Waveform:
     the window length. A window whose sweeps stop contracting (the
     remainder as stiff as the plant: a touchdown, a stop engaging) is
     halved, and the smallest are stepped by :class:`ETDRK4`; ``fallbacks``
-    counts them (a tyre leaving the ground in a taxi run converges).
+    counts those stretches (a tyre leaving the ground in a taxi run
+    converges). After a stretch the windows start at the smallest length
+    and double with each that converges, and each stretch that
+    follows another without a converged window between is twice as long
+    (up to ``window``), so that where windows keep failing (an actuator
+    saturating again and again) the failed sweeps cost a shrinking share.
 
     Parameters
     ----------
@@ -378,6 +383,7 @@ class Waveform:
         out[0] = Y0
         yprev = nlast = None
         k0, W = 0, self.window
+        streak = 0   # windows stepped by ETDRK4 in a row: each such stretch twice the last, up to a window
         while k0 < N:
             W = min(W, N - k0)
             y0 = out[k0]
@@ -412,16 +418,24 @@ class Waveform:
             if converged:
                 out[k0 + 1:k0 + W + 1] = Yh[2::2]
                 yprev, nlast = Yh[-2], nodes[-1, -1]
-            elif W > self.smallest:  # try the first half alone
+                k0 += W
+                streak = 0
+                W = min(2 * W, self.window)   # grow back: a stubborn stretch (saturation) may be over
+                continue
+            if W > self.smallest:  # try the first half alone
                 W = max(W // 2, self.smallest)
                 continue
-            else:  # a short window that will not converge: ETDRK4 steps it
-                self.fallbacks += 1
-                out[k0 + 1:k0 + W + 1] = etd.run(shifted(k0), y0, R[2 * k0:2 * (k0 + W) + 1],
-                                                 RD[k0:k0 + W], W)[1:]
-                yprev = nlast = None  # no half step before the next window: its first step looks forward
+            # a short window that will not converge: ETDRK4 steps it, and, where windows keep
+            # failing (an actuator that saturates again and again), a stretch twice as long each
+            # time, so that the failed sweeps cost a shrinking share of the run
+            W = min(self.smallest << min(streak, 30), self.window, N - k0)
+            self.fallbacks += 1
+            streak += 1
+            out[k0 + 1:k0 + W + 1] = etd.run(shifted(k0), y0, R[2 * k0:2 * (k0 + W) + 1],
+                                             RD[k0:k0 + W], W)[1:]
+            yprev = nlast = None  # no half step before the next window: its first step looks forward
             k0 += W
-            W = self.window
+            W = self.smallest                 # then short windows, doubling as they converge
         return out
 
 

@@ -311,8 +311,9 @@ def test_waveform_through_lift_off_and_its_etdrk4_fallback(plant):
     two = taxi_runs(plant, [bump, runway.one_minus_cosine(0.02, 5.0, total_length=30.0)], 20.0,
                     duration=0.8, method="waveform")
     assert np.abs(two[0].strut_force - wave.strut_force).max() <= 1e-5 * wave.peak_strut_load.max()
-    # windows that never converge are halved down to the smallest, then stepped by ETDRK4:
-    # one-step, so the windows together are exactly ETDRK4 over the whole run
+    # windows that never converge are halved down to the smallest, then stepped by ETDRK4 in
+    # stretches twice as long each time (50, 100, 150 = what is left): one-step, so the stretches
+    # together are exactly ETDRK4 over the whole run
     dt, N = 1e-3, 300
     th = np.arange(2 * N + 1) * dt / 2
     R = runway_inputs(plant, bump, 20.0 * th, 20.0)[0][:, None]
@@ -322,7 +323,7 @@ def test_waveform_through_lift_off_and_its_etdrk4_fallback(plant):
     rem = remainder_function(plant, R, RD)
     got = stubborn.run(rem, np.zeros((1, 22)), R, RD, N)
     want = stubborn.etd.run(rem, np.zeros((1, 22)), R, RD, N)
-    assert stubborn.fallbacks == N // 50
+    assert stubborn.fallbacks == 3
     assert np.abs(got - want).max() <= 1e-12 * np.abs(want).max()
 
 
