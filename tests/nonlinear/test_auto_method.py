@@ -79,8 +79,14 @@ def test_a_closed_loop_says_how_it_was_integrated(plant, paper_lqr):
     from aircraft_ss.nonlinear.closedloop import closed_loop_run
 
     bump = runway.one_minus_cosine(0.02, 5.0, total_length=20.0)
+    from aircraft_ss.nonlinear._kernels import compiled
+
     auto = closed_loop_run(plant, paper_lqr, bump, 20.0, 0.3)
-    assert auto.run.method == "waveform (numpy)"       # the closed loop has no compiled kernel
-    etd = closed_loop_run(plant, paper_lqr, bump, 20.0, 0.3, method="etdrk4")
+    # the compiled kernel where numba is installed, else the waveform method on numpy
+    assert auto.run.method == ("etdrk4 (numba)" if compiled("etdrk4") is not None else "waveform (numpy)")
+    wave = closed_loop_run(plant, paper_lqr, bump, 20.0, 0.3, engine="numpy")
+    assert wave.run.method == "waveform (numpy)"
+    etd = closed_loop_run(plant, paper_lqr, bump, 20.0, 0.3, method="etdrk4", engine="numpy")
     assert etd.run.method == "etdrk4 (numpy)"
-    assert np.abs(auto.force - etd.force).max() <= 1e-4 * np.abs(etd.force).max()
+    for run in (auto, wave):
+        assert np.abs(run.force - etd.force).max() <= 1e-4 * np.abs(etd.force).max()
