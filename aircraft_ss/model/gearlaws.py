@@ -239,6 +239,17 @@ class Tyre:
         touchdown (a damper acting at zero compression would make it jump);
         default 2 mm. Above ``d_c`` the tyre is the linear model's spring and
         damper.
+    max_deflection : float, optional
+        Largest compression (m) the tyre's data describe, e.g. its bottoming
+        deflection (tyre on its rim) from the tyre maker's data book; default
+        None: not known, and the linear law is then unbounded. Nonlinear runs
+        flag a compression beyond it (:attr:`GroundRun.exceedances`).
+    contact_length : float, optional
+        Length of the tyre's footprint along the runway (m) at its static
+        load, from the tyre's data; default None: not known. A point contact
+        does not describe a runway feature shorter than the footprint (the
+        tyre envelops it), nor a step that carries the tyre further than its
+        footprint; runs check both where it is given.
     name : str, optional
         For messages.
 
@@ -252,11 +263,19 @@ class Tyre:
     stiffness: float
     damping: float
     damping_onset: float = 0.002
+    max_deflection: float | None = None
+    contact_length: float | None = None
     name: str = "tyre"
 
     def __post_init__(self):
         positive(f"{self.name}.stiffness", self.stiffness, "N/m")
         positive(f"{self.name}.damping_onset", self.damping_onset, "m")
+        for key in ("max_deflection", "contact_length"):
+            if getattr(self, key) is not None:
+                positive(f"{self.name}.{key}", getattr(self, key), "m")
+        if self.max_deflection is not None and self.max_deflection <= self.damping_onset:
+            raise ModelError(f"{self.name}.max_deflection = {self.max_deflection!r} m must exceed the "
+                             f"damping onset {self.damping_onset!r} m")
         if number(f"{self.name}.damping", self.damping, "N*s/m") < 0:
             raise ModelError(f"{self.name}.damping must be >= 0, got {self.damping!r}")
 

@@ -47,7 +47,7 @@ _OLEO_EXPLICIT = {"area": "area", "inflation_pressure": "pressure", "gas_volume"
 _OLEO_REQUIRED = ("area", "inflation_pressure", "gas_volume", "stroke", "c_linear",
                   "c_quad_compression", "c_quad_rebound")
 #: Keys of a gear's ``tyre_law`` table (fields of ``gear.Tyre`` beyond k and c).
-_TYRE_LAW = {"damping_onset": "length"}
+_TYRE_LAW = {"damping_onset": "length", "max_deflection": "length", "contact_length": "length"}
 _BEAM_KEYS = {"label", "aft", "EI", "mass_per_length", "node_masses", "node_inertias",
               "dof_names", "symbols", "source"}
 

@@ -111,6 +111,15 @@ class ClosedLoopRun(Result):
         """Share of the time any actuator command exceeds the force limit (-)."""
         return float((np.abs(self.command) > self.limits.force).any(axis=0).mean())
 
+    def verdicts(self) -> list[str]:
+        """The run's verdicts: ``OUT OF MODEL`` where a gear limit is exceeded (``run.exceedances``).
+
+        Returns
+        -------
+        list of str
+        """
+        return self.run.verdicts()
+
     def text(self) -> str:
         """The result as text (also ``str()``).
 

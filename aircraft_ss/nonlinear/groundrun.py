@@ -7,13 +7,14 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from .._checks import flag
 from ..model.gearlaws import G
 from ..results import Result
 
 if TYPE_CHECKING:
     from .plant import GroundPlant
 
-__all__ = ['GroundRun', 'PILOT_LIMIT', 'ground_runs']
+__all__ = ['GroundRun', 'GearExceedance', 'PILOT_LIMIT', 'ground_runs', 'gear_exceedances']
 
 
 # ---------------------------------------------------------------------------
@@ -25,6 +26,46 @@ __all__ = ['GroundRun', 'PILOT_LIMIT', 'ground_runs']
 #: for runway sections where precise control is needed, as today's
 #: runway-roughness tools use it.
 PILOT_LIMIT = 0.4 * G
+
+
+@dataclass(frozen=True)
+class GearExceedance:
+    """A run leaving what the gear model describes: one quantity of one gear beyond its limit.
+
+    Attributes
+    ----------
+    gear : str
+        Gear name, or ``""`` for the whole aircraft (the load factor).
+    quantity : str
+        ``"strut stroke"`` (the bottoming stop engaged), ``"tyre deflection"``
+        (beyond the tyre's ``max_deflection``) or ``"load factor"`` (beyond
+        the plant's ``load_factor_limit``).
+    time : float
+        First time beyond the limit (s).
+    value : float
+        Largest value over the run (m, or - for the load factor).
+    limit : float
+        The limit (same unit), from the model (strut stroke, tyre data) or
+        the plant's ``load_factor_limit``.
+    unit : str
+        ``"m"`` or ``"-"``.
+    """
+
+    gear: str
+    quantity: str
+    time: float
+    value: float
+    limit: float
+    unit: str
+
+    def __str__(self) -> str:
+        what = f"gear {self.gear!r}: " if self.gear else ""
+        why = {"strut stroke": "the bottoming stop engaged, a penalty spring whose loads no gear carries",
+               "tyre deflection": "beyond the tyre's max_deflection, where its linear law no longer holds",
+               "load factor": "beyond the plant's load_factor_limit"}[self.quantity]
+        unit = f" {self.unit}" if self.unit != "-" else ""
+        return (f"{what}{self.quantity} {self.value:.4g}{unit} > {self.limit:.4g}{unit} from "
+                f"t = {self.time:.4g} s ({why})")
 
 
 @dataclass(frozen=True, eq=False)
@@ -57,6 +98,11 @@ class GroundRun(Result):
     method : str
         How the run was integrated, ``"<method> (<engine>)"`` (e.g.
         ``"waveform (numpy)"``; empty if not recorded).
+    exceedances : tuple of GearExceedance
+        Where the run leaves what the gear model describes (a strut on its
+        bottoming stop, a tyre beyond its data, the load factor beyond the
+        plant's limit); empty when within. :meth:`verdicts`, :meth:`text`
+        and the headline say so; runs with ``strict=True`` raise instead.
     """
 
     kind: str
@@ -71,6 +117,36 @@ class GroundRun(Result):
     weight: float
     states: np.ndarray = field(repr=False, default=None)
     method: str = ""
+    exceedances: tuple = ()
+
+    @property
+    def within_model(self) -> bool:
+        """Whether no gear leaves what its model describes (no :attr:`exceedances`)."""
+        return not self.exceedances
+
+    def verdicts(self) -> list[str]:
+        """``OUT OF MODEL`` and each exceedance, or nothing when the run stays within the gear model.
+
+        Returns
+        -------
+        list of str
+        """
+        if not self.exceedances:
+            return []
+        return ([f"OUT OF MODEL: {len(self.exceedances)} gear limit(s) exceeded; the loads beyond "
+                 "are not those of a real gear"] + [f"  {e}" for e in self.exceedances])
+
+    def headline(self) -> str:
+        """One line: the run, its load factor, and OUT OF MODEL where a gear limit is exceeded.
+
+        Returns
+        -------
+        str
+        """
+        return (f"{self.kind}: {self.time[-1]:.3g} s, load factor {self.load_factor:.3f}"
+                + (f" (integrated by {self.method})" if self.method else "")
+                + (f"; OUT OF MODEL ({len(self.exceedances)} gear limit(s) exceeded)"
+                   if self.exceedances else ""))
 
     @property
     def peak_strut_load(self) -> np.ndarray:
@@ -152,8 +228,7 @@ class GroundRun(Result):
         -------
         str
         """
-        rows = [f"{self.kind}: {self.time[-1]:.3g} s, load factor {self.load_factor:.3f}"
-                + (f" (integrated by {self.method})" if self.method else ""),
+        rows = [self.headline(),
                 f"{'gear':<8}{'strut kN':>10}{'tyre kN':>10}{'stroke m':>10}{'top m':>9}"
                 f"{'bottom m':>10}{'airborne s':>12}"]
         for i, g in enumerate(self.gears):
@@ -166,7 +241,7 @@ class GroundRun(Result):
         if c is not None:
             rows.append(f"seat ISO 2631-1: a_w {c.a_w:.3g} m/s^2 ({c.comfort}), MTVV {c.mtvv:.3g} m/s^2, "
                         f"VDV {c.vdv:.3g} m/s^1.75")
-        return "\n".join(rows)
+        return "\n".join(rows + self.verdicts())
 
 
 def ground_run_plot(result, *, ax=None, fig=None):
@@ -232,7 +307,51 @@ def check_gear_limits(plant: GroundPlant, t, s, stroke) -> None:
             f"too large for this gear")
 
 
-def ground_runs(plant: GroundPlant, kind, t, Y, R, RD, lift, U=None, method="") -> list[GroundRun]:
+def gear_exceedances(plant: GroundPlant, t, s, d, Ft) -> list[tuple]:
+    """What each run of a batch does beyond the gear model's limits.
+
+    Parameters
+    ----------
+    plant : GroundPlant
+        Its laws give the limits: each strut's usable stroke, each tyre's
+        ``max_deflection`` (where the tyre data give it) and the plant's
+        ``load_factor_limit`` (where set).
+    t : ndarray, shape (N,)
+        Times (s).
+    s, d, Ft : ndarray, shape (N, B, n_gears)
+        Strut strokes (m), tyre compressions (m) and tyre loads (N).
+
+    Returns
+    -------
+    list of tuple of GearExceedance
+        One tuple per run, empty where the run stays within.
+    """
+    names = [g.name for g in plant.gears]
+    checks = [("strut stroke", s, np.array([l.strut.stroke for l in plant.laws]))]
+    tyre = np.array([np.inf if l.tyre.max_deflection is None else l.tyre.max_deflection for l in plant.laws])
+    checks.append(("tyre deflection", d, tyre))
+    out = []
+    for b in range(s.shape[1]):
+        found = []
+        for quantity, q, limit in checks:
+            for g, name in enumerate(names):
+                over = q[:, b, g] > limit[g]
+                if over.any():
+                    found.append(GearExceedance(name, quantity, float(t[int(np.argmax(over))]),
+                                                float(q[:, b, g].max()), float(limit[g]), "m"))
+        nlim = getattr(plant, "load_factor_limit", None)
+        if nlim is not None:
+            n = Ft[:, b].sum(axis=-1) / plant.weight
+            over = n > nlim
+            if over.any():
+                found.append(GearExceedance("", "load factor", float(t[int(np.argmax(over))]),
+                                            float(n.max()), float(nlim), "-"))
+        out.append(tuple(found))
+    return out
+
+
+def ground_runs(plant: GroundPlant, kind, t, Y, R, RD, lift, U=None, method="",
+                strict=False) -> list[GroundRun]:
     """The :class:`GroundRun` of each run of a batch, from its states at the full steps.
 
     Parameters
@@ -253,22 +372,38 @@ def ground_runs(plant: GroundPlant, kind, t, Y, R, RD, lift, U=None, method="") 
         Actuator forces (N); default none.
     method : str, optional
         How the runs were integrated (``GroundRun.method``); default not recorded.
+    strict : bool, optional
+        Raise where a run leaves the gear model (:func:`gear_exceedances`)
+        instead of flagging it in ``GroundRun.exceedances``; default False.
 
     Returns
     -------
     list of GroundRun
         One per run of the batch.
+
+    Raises
+    ------
+    ValueError
+        With ``strict=True``, naming the run, the gear, the quantity, its
+        value, its limit and the first time beyond it.
     """
-    xdd, (s, _, _, _, Fs, Ft) = plant.accelerations(Y, R, RD, U, lift=lift)
+    strict = flag("strict", strict)
+    xdd, (s, _, d, _, Fs, Ft) = plant.accelerations(Y, R, RD, U, lift=lift)
     occ = plant.model.topology.occupant()
     pv = plant.model.point_vector(occ.point)
     seat = plant.model.index(occ.seat)
     limit = np.broadcast_to(plant._p["stroke"], (Y.shape[1], len(plant.laws)))
     check_gear_limits(plant, t, s, limit)
+    beyond = gear_exceedances(plant, t, s, d, Ft)
+    if strict:
+        for b, found in enumerate(beyond):
+            if found:
+                raise ValueError(f"run {b} ({kind if isinstance(kind, str) else kind[b]}) leaves the gear "
+                                 f"model: " + "; ".join(map(str, found)))
     out = []
     for b in range(Y.shape[1]):
         out.append(GroundRun(kind if isinstance(kind, str) else kind[b], t, tuple(g.name for g in plant.gears),
                              Fs[:, b].T.copy(), Ft[:, b].T.copy(), s[:, b].T.copy(), limit[b].copy(),
                              xdd[:, b] @ pv, xdd[:, b, seat].copy(), plant.weight, Y[:, b].copy(),
-                             method))
+                             method, beyond[b]))
     return out

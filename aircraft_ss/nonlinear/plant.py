@@ -70,6 +70,13 @@ class GroundPlant:
         is calibrated with the defaults.
     gravity : float, optional
         Gravity (m/s^2); default standard gravity.
+    load_factor_limit : float, optional
+        The aircraft's limit ground load factor (total ground load over the
+        weight, -), from its own loads data; runs flag a load factor beyond
+        it (``GroundRun.exceedances``). Default None: no check, as the
+        package knows no general value (CS/FAR 25.473 prescribe the limit
+        descent velocity, not a load factor). The struts' usable strokes and
+        the tyres' ``max_deflection`` are always checked.
 
     Attributes
     ----------
@@ -96,8 +103,10 @@ class GroundPlant:
     right    86.3 kN  stroke 0.594 m
     """
 
-    def __init__(self, model: Model, struts=None, gravity: float = G):
+    def __init__(self, model: Model, struts=None, gravity: float = G, load_factor_limit=None):
         self.model = model
+        self.load_factor_limit = (None if load_factor_limit is None
+                                  else positive("load_factor_limit", load_factor_limit, "-"))
         topo = model.topology
         self.gears = topo.gears
         if not self.gears:

@@ -17,7 +17,8 @@ if TYPE_CHECKING:
     from .groundrun import GroundRun
     from .plant import GroundPlant
 
-__all__ = ['airborne_state', 'landing_run', 'taxi_run', 'taxi_runs', 'takeoff_run', 'runway_inputs', 'taxi_reference']
+__all__ = ['check_contact', 'airborne_state', 'landing_run', 'taxi_run', 'taxi_runs', 'takeoff_run',
+           'runway_inputs', 'taxi_reference']
 
 
 def airborne_state(plant: GroundPlant, sink_rate: float = 0.0) -> np.ndarray:
@@ -68,7 +69,8 @@ def airborne_state(plant: GroundPlant, sink_rate: float = 0.0) -> np.ndarray:
     return np.r_[x, -number("sink_rate", sink_rate, "m/s") * plant.rise]
 
 
-def landing_run(plant: GroundPlant, sink_rate, duration=1.5, dt=2.5e-4, method="auto") -> GroundRun:
+def landing_run(plant: GroundPlant, sink_rate, duration=1.5, dt=2.5e-4, method="auto",
+                strict=False) -> GroundRun:
     """Touchdown at a sink rate, lift equal to weight, gear extended and tyres unloaded.
 
     Parameters
@@ -85,6 +87,13 @@ def landing_run(plant: GroundPlant, sink_rate, duration=1.5, dt=2.5e-4, method="
         Integration method (:func:`integrate`); default ``"auto"``, the
         fastest installed (:func:`resolve_method`). ``GroundRun.method``
         says which ran.
+    strict : bool, optional
+        Raise a ``ValueError`` naming the gear, the quantity and the time
+        where the run leaves the gear model (a strut on its bottoming stop,
+        a tyre beyond its ``max_deflection``, the load factor beyond the
+        plant's ``load_factor_limit``); default False: the run finishes and
+        flags it (``GroundRun.exceedances``, its verdicts and headline say
+        ``OUT OF MODEL``).
 
     Returns
     -------
@@ -113,7 +122,7 @@ def landing_run(plant: GroundPlant, sink_rate, duration=1.5, dt=2.5e-4, method="
     lift = np.ones((2 * N + 1, 1))
     Y = integrate(plant, airborne_state(plant, vs)[None], dt, R, lift, method=method, engine=engine)
     return ground_runs(plant, f"landing at {vs:g} m/s", np.arange(N + 1) * dt, Y, R[::2], R[::2], lift[::2],
-                       method=f"{method} ({engine})")[0]
+                       method=f"{method} ({engine})", strict=strict)[0]
 
 
 def run_steps(plant: GroundPlant, duration, dt, method="etdrk4", what="duration") -> tuple[float, int]:
@@ -200,6 +209,41 @@ def check_resolution(profiles, speed, dt) -> None:
                 f"{2 * SAMPLES_PER_HALF_STEP * p.spacing / speed:.3g} s at this speed")
 
 
+def check_contact(plant: GroundPlant, speed, dt) -> None:
+    """Refuse a step that carries a tyre further than its footprint, where the tyre data give it.
+
+    Parameters
+    ----------
+    plant : GroundPlant
+        Its tyres' ``contact_length`` (m, the ``tyre_law`` entry; tyres
+        without one are not checked).
+    speed : float
+        Largest ground speed of the run (m/s).
+    dt : float
+        Step (s).
+
+    Raises
+    ------
+    ValueError
+        If ``speed x dt`` exceeds a tyre's contact length, naming the gear:
+        the tyre then crosses more than its own footprint in one step, and the
+        point contact is sampled more coarsely than the tyre feels the runway.
+
+    Examples
+    --------
+    >>> from aircraft_ss import paper_model
+    >>> from aircraft_ss.nonlinear import GroundPlant
+    >>> check_contact(GroundPlant(paper_model()), 20.0, 1e-3)   # no contact lengths: nothing to check
+    """
+    for gear, law in zip(plant.gears, plant.laws):
+        length = law.tyre.contact_length
+        if length is not None and speed * dt > length:
+            raise ValueError(
+                f"gear {gear.name!r}: speed x dt = {speed:g} m/s x {dt:g} s = {speed * dt:.3g} m is more "
+                f"than the tyre's contact length {length:.3g} m ({law.tyre.name}): the step crosses "
+                f"more than the footprint; use dt <= {length / speed:.3g} s at this speed")
+
+
 def _profile_rate(p, x):
     """Slope dh/dx (-) of a profile's linear interpolation at distances x (0 outside it)."""
     slope = np.diff(p.height) / p.spacing
@@ -274,7 +318,7 @@ def runway_inputs(plant: GroundPlant, profile, distance, speed, tracks=1):
 
 
 def taxi_runs(plant: GroundPlant, profiles, speed, duration=None, dt=1e-3, tracks=1,
-              engine="auto", method="auto") -> list[GroundRun]:
+              engine="auto", method="auto", strict=False) -> list[GroundRun]:
     """Taxi runs at constant speed over several runways at once (one batch).
 
     Parameters
@@ -301,6 +345,13 @@ def taxi_runs(plant: GroundPlant, profiles, speed, duration=None, dt=1e-3, track
         Integration method (:func:`integrate`); default ``"auto"``, the
         fastest installed (:func:`resolve_method`). ``GroundRun.method``
         says which ran.
+    strict : bool, optional
+        Raise a ``ValueError`` naming the gear, the quantity and the time
+        where the run leaves the gear model (a strut on its bottoming stop,
+        a tyre beyond its ``max_deflection``, the load factor beyond the
+        plant's ``load_factor_limit``); default False: the run finishes and
+        flags it (``GroundRun.exceedances``, its verdicts and headline say
+        ``OUT OF MODEL``).
 
     Returns
     -------
@@ -322,6 +373,7 @@ def taxi_runs(plant: GroundPlant, profiles, speed, duration=None, dt=1e-3, track
     dt, N = run_steps(plant, duration, dt, method)
     for g in grounds:
         check_resolution(g, V, dt)
+    check_contact(plant, V, dt)
     th = np.arange(2 * N + 1) * dt / 2
     RR = [runway_inputs(plant, p, V * th, V, tracks) for p in profiles]
     R = np.stack([r for r, _ in RR], axis=1)
@@ -329,11 +381,11 @@ def taxi_runs(plant: GroundPlant, profiles, speed, duration=None, dt=1e-3, track
     y0 = np.zeros((len(profiles), 2 * plant.model.n))
     Y = integrate(plant, y0, dt, R, method=method, engine=engine)
     return ground_runs(plant, f"taxi at {V:g} m/s", th[::2], Y, R[::2], RD[::2], None,
-                       method=f"{method} ({engine})")
+                       method=f"{method} ({engine})", strict=strict)
 
 
 def taxi_run(plant: GroundPlant, profile, speed, duration=None, dt=1e-3, tracks=1,
-         method="auto") -> GroundRun:
+             method="auto", strict=False) -> GroundRun:
     """A nonlinear taxi run at constant speed (see :func:`taxi_runs`).
 
     Parameters
@@ -353,6 +405,9 @@ def taxi_run(plant: GroundPlant, profile, speed, duration=None, dt=1e-3, tracks=
         Integration method (:func:`integrate`); default ``"auto"``, the
         fastest installed (:func:`resolve_method`). ``GroundRun.method``
         says which ran.
+    strict : bool, optional
+        As for :func:`taxi_runs`: raise where the run leaves the gear model;
+        default False (flag it in ``GroundRun.exceedances``).
 
     Returns
     -------
@@ -369,11 +424,11 @@ def taxi_run(plant: GroundPlant, profile, speed, duration=None, dt=1e-3, tracks=
     >>> print(f"load factor {run.load_factor:.2f}, nose tyre airborne {run.airborne_time[0]:.3f} s")
     load factor 1.69, nose tyre airborne 0.036 s
     """
-    return taxi_runs(plant, [profile], speed, duration, dt, tracks, method=method)[0]
+    return taxi_runs(plant, [profile], speed, duration, dt, tracks, method=method, strict=strict)[0]
 
 
 def takeoff_run(plant: GroundPlant, profile, liftoff_speed, acceleration, start_speed=0.0, dt=1e-3,
-            tracks=1, method="auto") -> GroundRun:
+                tracks=1, method="auto", strict=False) -> GroundRun:
     """A take-off run: constant acceleration to lift-off, lift growing with the speed squared.
 
     Parameters
@@ -394,6 +449,9 @@ def takeoff_run(plant: GroundPlant, profile, liftoff_speed, acceleration, start_
         Integration method (:func:`integrate`); default ``"auto"``, the
         fastest installed (:func:`resolve_method`). ``GroundRun.method``
         says which ran.
+    strict : bool, optional
+        As for :func:`taxi_runs`: raise where the run leaves the gear model;
+        default False (flag it in ``GroundRun.exceedances``).
 
     Returns
     -------
@@ -427,6 +485,7 @@ def takeoff_run(plant: GroundPlant, profile, liftoff_speed, acceleration, start_
     T = (Vlo - V0) / a
     dt, N = run_steps(plant, T, dt, method, what=f"the time from {V0:g} to {Vlo:g} m/s at {a:g} m/s^2")
     check_resolution(_ground_profiles(plant, profile, tracks)[1], Vlo, dt)
+    check_contact(plant, Vlo, dt)
     th = np.minimum(np.arange(2 * N + 1) * dt / 2, T)
     V = V0 + a * th
     R, RD = runway_inputs(plant, profile, V0 * th + a * th ** 2 / 2, V, tracks)
@@ -435,7 +494,7 @@ def takeoff_run(plant: GroundPlant, profile, liftoff_speed, acceleration, start_
                   engine=engine)
     kind = f"take-off {V0:g} to {Vlo:g} m/s at {a:g} m/s^2"
     return ground_runs(plant, kind, th[::2], Y, R[::2, None], RD[::2, None], lift[::2, None],
-                       method=f"{method} ({engine})")[0]
+                       method=f"{method} ({engine})", strict=strict)[0]
 
 
 def taxi_reference(plant: GroundPlant, profile, speed, t, tracks=1, rtol=1e-8, atol=1e-12) -> np.ndarray:

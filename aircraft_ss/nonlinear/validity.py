@@ -160,7 +160,8 @@ def compare_bumps(plant: GroundPlant, heights, speed=20.0, length=5.0, dt=5e-4,
     speed : float, optional
         Ground speed (m/s); default 20.
     length : float, optional
-        Bump length (m); default 5.
+        Bump length (m); default 5; not shorter than any tyre's
+        ``contact_length`` where the tyre data give it.
     dt : float, optional
         RK4 step (s); the linear run uses the same times.
     tolerance : float, optional
@@ -175,6 +176,12 @@ def compare_bumps(plant: GroundPlant, heights, speed=20.0, length=5.0, dt=5e-4,
 
     tolerance = positive("tolerance", tolerance, "-")
     heights = np.atleast_1d(np.asarray(heights, dtype=float))
+    length = positive("length", length, "m")
+    for gear, law in zip(plant.gears, plant.laws):
+        if law.tyre.contact_length is not None and length < law.tyre.contact_length:
+            raise ValueError(f"length = {length:g} m is shorter than the contact length "
+                             f"{law.tyre.contact_length:g} m of gear {gear.name!r}'s tyre: a point contact "
+                             f"does not describe a bump shorter than the footprint (the tyre envelops it)")
     total = length + 25.0
     bumps = [one_minus_cosine(h, length, total_length=total) for h in heights]
     runs = taxi_runs(plant, bumps, speed, dt=dt)

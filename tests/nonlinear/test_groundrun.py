@@ -84,3 +84,106 @@ def test_lift_at_the_static_state_accelerates_the_aircraft_and_the_text(plant):
     assert text.startswith("test:") and ("OUTSIDE" in text) == run.pilot_exceeds
     rows = run.table()
     assert [r["gear"] for r in rows] == [g.name for g in plant.gears]
+
+
+# -- beyond the gear model: bottoming struts, tyres beyond their data, the load factor ---------------
+
+def _bump_run(plant, height, **kw):
+    from aircraft_ss.excitation.profiles import one_minus_cosine
+    from aircraft_ss.nonlinear.scenarios import taxi_run
+
+    return taxi_run(plant, one_minus_cosine(height, 5.0, total_length=40.0), 20.0, **kw)
+
+
+@pytest.mark.parametrize("which", ["paper", "turboprop", "beam_cabin"])
+def test_a_3_m_bump_is_flagged_out_of_model_and_refused_when_strict(which, request):
+    model = paper_model() if which == "paper" else request.getfixturevalue(which)
+    plant = GroundPlant(model)
+    small = _bump_run(plant, 0.01, strict=True)            # a 1 cm bump stays within the gear model
+    assert small.within_model and small.verdicts() == [] and "OUT OF MODEL" not in small.text()
+    run = _bump_run(plant, 3.0)
+    assert not run.within_model
+    assert "OUT OF MODEL" in run.headline() and "OUT OF MODEL" in run.verdicts()[0]
+    struts = [e for e in run.exceedances if e.quantity == "strut stroke"]
+    # flagged exactly where the recorded stroke passes the usable stroke (the bottom margin < 0)
+    assert {e.gear for e in struts} == {g for g, m in zip(run.gears, run.bottom_margin) if m < 0}
+    assert struts
+    for e in struts:
+        g = run.gears.index(e.gear)
+        assert e.limit == run.stroke_limit[g] == plant.laws[g].strut.stroke
+        assert e.value == pytest.approx(run.stroke[g].max(), rel=1e-12)
+        assert e.time == run.time[np.argmax(run.stroke[g] > e.limit)]
+        assert e.gear in str(e) and "strut stroke" in str(e)
+    first = struts[0]
+    with pytest.raises(ValueError, match=rf"gear '{first.gear}': strut stroke .* from t = {first.time:.4g} s"):
+        _bump_run(plant, 3.0, strict=True)
+    with pytest.raises(ValueError, match="strict"):
+        _bump_run(plant, 0.01, strict="yes")
+
+
+def _paper_with_tyre_law(law):
+    from importlib import resources
+
+    from aircraft_ss.model.core import Model
+    from aircraft_ss.model.reader import parse_description
+    from aircraft_ss.model.variants import make_variant
+
+    text = (resources.files("aircraft_ss") / "data" / "paper.toml").read_text()
+    text = text.replace('strut = "nose_gear"\n', f'strut = "nose_gear"\ntyre_law = {{ {law} }}\n')
+    return Model(make_variant(parse_description(text, "<paper+tyre>"), "full"), "full")
+
+
+def test_a_tyre_beyond_its_max_deflection_and_a_load_factor_beyond_the_limit_are_flagged():
+    plant = GroundPlant(paper_model())
+    run = _bump_run(plant, 0.1)
+    k = plant.laws[0].tyre.stiffness
+    peak = run.peak_tyre_load[0] / k                      # at most the peak compression's k d
+    limit = 0.5 * (plant.laws[0].tyre_deflection + peak)  # between the static and the peak deflection
+    flagged = _bump_run(GroundPlant(_paper_with_tyre_law(f'max_deflection = "{limit * 1e3:.6f} mm"')), 0.1)
+    tyre = [e for e in flagged.exceedances if e.quantity == "tyre deflection"]
+    assert [e.gear for e in tyre] == ["nose"]
+    assert tyre[0].limit == pytest.approx(limit, rel=1e-7)      # written to 1e-9 m
+    # at the largest compression its rate is zero, so the load there is k d: at most the peak load
+    assert limit < tyre[0].value <= peak * (1 + 1e-9)
+    high = f'max_deflection = "{tyre[0].value * 1.001 * 1e3:.6f} mm"'
+    assert not [e for e in _bump_run(GroundPlant(_paper_with_tyre_law(high)), 0.1).exceedances
+                if e.quantity == "tyre deflection"]
+    # the load factor: flagged above the plant's limit, with the run's own figure
+    n = run.load_factor
+    lf = _bump_run(GroundPlant(paper_model(), load_factor_limit=0.5 * (1 + n)), 0.1)
+    (e,) = [e for e in lf.exceedances if e.quantity == "load factor"]
+    assert e.value == pytest.approx(n, rel=1e-12) and e.gear == ""
+    total = lf.tyre_force.sum(axis=0) / lf.weight
+    assert e.time == lf.time[np.argmax(total > 0.5 * (1 + n))]
+    assert not [e for e in _bump_run(GroundPlant(paper_model(), load_factor_limit=1.01 * n), 0.1).exceedances
+                if e.quantity == "load factor"]
+    for bad in (0.0, -2.0, float("nan"), float("inf")):
+        with pytest.raises(ValueError, match="load_factor_limit"):
+            GroundPlant(paper_model(), load_factor_limit=bad)
+
+
+def test_the_tyre_data_entries_are_read_with_their_units_and_checked():
+    from aircraft_ss.exceptions import ModelError
+
+    model = _paper_with_tyre_law('max_deflection = "0.12 m", contact_length = "35 cm"')
+    tyre = GroundPlant(model).laws[0].tyre
+    assert tyre.max_deflection == pytest.approx(0.12) and tyre.contact_length == pytest.approx(0.35)
+    for law, match in (('max_deflection = 0.12', "max_deflection"), ('contact_length = "-3 cm"', "contact_length"),
+                       ('max_deflection = "1 mm"', "max_deflection"), ('footprint = "1 m"', "footprint")):
+        with pytest.raises(ModelError, match=match):
+            _paper_with_tyre_law(law)
+
+
+def test_the_step_and_the_bump_are_checked_against_the_tyre_contact_length():
+    from aircraft_ss.excitation.profiles import one_minus_cosine
+    from aircraft_ss.nonlinear.scenarios import check_contact, taxi_run
+    from aircraft_ss.nonlinear.validity import compare_bumps
+
+    plant = GroundPlant(_paper_with_tyre_law('contact_length = "0.3 m"'))
+    check_contact(plant, 20.0, 1e-3)                      # 2 cm per step
+    with pytest.raises(ValueError, match=r"gear 'nose': speed x dt = 400 m/s x 0.001 s = 0.4 m .* 0.3 m"):
+        check_contact(plant, 400.0, 1e-3)
+    with pytest.raises(ValueError, match="contact length"):
+        taxi_run(plant, one_minus_cosine(0.01, 5.0, total_length=40.0, spacing=0.1), 200.0, dt=2e-3)
+    with pytest.raises(ValueError, match=r"length = 0.2 m is shorter than the contact length 0.3 m of gear 'nose'"):
+        compare_bumps(plant, [0.01], length=0.2)
