@@ -13,6 +13,8 @@ _EXPORTS = {
     'compare_nonlinear': '.closedloop',
     'DropTest': '.droptest',
     'drop_test': '.droptest',
+    'drop_step_bound': '.droptest',
+    'RK4_DROP': '.droptest',
     'GroundRun': '.groundrun',
     'PILOT_LIMIT': '.groundrun',
     'ground_runs': '.groundrun',

@@ -72,10 +72,30 @@ def test_refusals(strut):
             drop_test(strut, tyre, **args)
 
 
-@pytest.mark.filterwarnings("ignore::RuntimeWarning")
-@pytest.mark.xfail(strict=True, reason="drop_test does not check its explicit RK4 step against the "
-                   "strut damping on the tyre mass: a coarse dt overflows and returns NaN silently")
-def test_a_step_too_coarse_for_the_strut_damping_is_refused(strut):
-    # c / m_t = 625e3 / 50 = 1.25e4 1/s: RK4 needs dt below about 2.8 / 1.25e4 = 0.2 ms
-    with pytest.raises(ValueError, match="dt"):
-        drop_test(strut, Tyre(1.59e6, 4066.0), 1e3, 50.0, 2.0, duration=0.01, dt=1e-3)
+def test_a_step_too_coarse_for_the_strut_damping_is_substepped_to_the_fine_answer(strut):
+    # c / m_t = 625e3 / 50 = 1.25e4 1/s: RK4 needs dt below about 2.8 / 1.25e4 = 0.2 ms; at 1 ms it used
+    # to overflow to NaN silently. Now RK4 substeps within each recorded step, and says so.
+    from aircraft_ss.nonlinear.droptest import RK4_DROP, drop_step_bound
+
+    tyre = Tyre(1.59e6, 4066.0)
+    lam = drop_step_bound(strut, tyre, 1e3, 50.0, 2.0)
+    assert lam > strut.c_linear / 50.0                     # at least the linear damping on the tyre mass
+    coarse = drop_test(strut, tyre, 1e3, 50.0, 2.0, duration=0.05, dt=1e-3)
+    assert coarse.substeps == int(np.ceil(1e-3 * lam / RK4_DROP)) > 1
+    assert "RK4 at dt / " in str(coarse)
+    fine = drop_test(strut, tyre, 1e3, 50.0, 2.0, duration=0.05, dt=1e-3 / coarse.substeps)
+    assert fine.substeps == 1 and "RK4 at" not in str(fine)
+    # the same RK4 steps: the recorded samples are the fine run's every substeps-th, to rounding
+    np.testing.assert_allclose(coarse.stroke, fine.stroke[::coarse.substeps], rtol=0, atol=1e-12)
+    np.testing.assert_allclose(coarse.strut_force, fine.strut_force[::coarse.substeps], rtol=1e-10, atol=1e-6)
+    # and a step beyond the bound without substeps would indeed be unstable: the linearised two-mass
+    # system's fastest eigenvalue times the unsplit step is outside RK4's stability interval (2.785)
+    assert 1e-3 * lam > 2.785
+
+
+def test_an_absurd_sink_rate_is_refused_before_it_runs():
+    # the quadratic damping at 1e150 m/s would need about 1e149 RK4 steps: refused, naming why
+    soft = OleoStrut(area=0.01, inflation_pressure=1.5e6, gas_volume=4e-3, stroke=0.35, c_linear=1e3,
+                     c_quad_compression=1e3, c_quad_rebound=1e3, name="soft")
+    with pytest.raises(ValueError, match=r"RK4 steps for the strut damping at sink_rate = 1e\+150 m/s"):
+        drop_test(soft, Tyre(1e6, 0.0), 1e3, 50.0, 1e150, duration=0.01, dt=1e-4)
