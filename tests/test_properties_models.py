@@ -172,41 +172,72 @@ def test_random_profiles_are_read_back_at_their_samples(p):
     np.testing.assert_allclose(p.height_at(mid), (p.height[:-1] + p.height[1:]) / 2, rtol=0, atol=tol)
 
 
-_PLANT = None
+_PLANTS = {}
 
 
-def _plant():
-    global _PLANT
-    if _PLANT is None:
-        from aircraft_ss import paper_model
-        from aircraft_ss.nonlinear import GroundPlant
+def _plant(which="paper"):
+    """The ground plant of the paper model or of a fixture model that is not the paper's (cached)."""
+    from aircraft_ss.nonlinear import GroundPlant
 
-        _PLANT = GroundPlant(paper_model())
-    return _PLANT
+    if which not in _PLANTS:
+        if which == "paper":
+            from aircraft_ss import paper_model
+
+            model = paper_model()
+        else:
+            from conftest import BEAM_CABIN_TOML, TURBOPROP_TOML, model_from_toml
+
+            model = model_from_toml({"turboprop": TURBOPROP_TOML, "beam_cabin": BEAM_CABIN_TOML}[which], which)
+        plant = GroundPlant(model)
+        _PLANTS[which] = plant, plant.iosystem(), model.to_statespace()
+    return _PLANTS[which]
+
+
+def _central_jacobians(f, x0, u0, hx, hu):
+    """``df/dx`` and ``df/du`` of ``f(x, u)`` at ``(x0, u0)`` by central differences of steps hx, hu."""
+    fx = np.column_stack([(f(x0 + e, u0) - f(x0 - e, u0)) / (2 * h)
+                          for h, e in ((hx, hx * v) for v in np.eye(len(x0)))])
+    fu = np.column_stack([(f(x0, u0 + e) - f(x0, u0 - e)) / (2 * h)
+                          for h, e in ((hu, hu * v) for v in np.eye(len(u0)))])
+    return fx, fu
+
+
+def _assert_rows_close(got, want, rtol, what):
+    """Each row within ``rtol`` of that row's largest entry (rows carry different units)."""
+    scale = np.maximum(np.abs(want).max(axis=1, initial=0.0), 1e-300)[:, None]
+    bad = np.abs(got - want) > rtol * scale
+    assert not bad.any(), (f"{what}[{tuple(int(i) for i in np.argwhere(bad)[0])}]: "
+                           f"{got[bad][0]!r} against {want[bad][0]!r}")
 
 
 @profile
-@given(st.floats(-0.05, 0.05))
-def test_the_nonlinear_plant_rests_on_any_level_runway_and_linearises_to_the_model(height):
-    plant = _plant()
-    n = plant.model.n
-    r = np.full((1, len(plant.model.ground_inputs)), height)
+@given(st.floats(-0.05, 0.05), st.sampled_from(["paper", "turboprop", "beam_cabin"]))
+def test_the_nonlinear_plant_rests_on_any_level_runway_and_linearises_to_the_model(height, which):
+    plant, sys, lin = _plant(which)
+    m = plant.model
+    n = m.n
+    ng, na = len(m.ground_inputs), len(m.actuators)
+    r = np.full((1, ng), height)
     # a level runway at any height: the plant lifted rigidly by it is in equilibrium
     y = np.zeros((1, 2 * n))
-    rotational = {b.name for b in plant.model.description.bodies if b.rotational}
-    y[0, :n] = [0.0 if d in rotational else height for d in plant.model.dofs]
+    y[0, :n] = height * plant.rise
     xdd, _ = plant.accelerations(y, r, np.zeros_like(r))
-    assert np.abs(xdd).max() < 1e-9
-    # the stiffness seen by small motions about it is the linear model's K (M^-1 K)
-    h = 1e-7
-    J = np.empty((n, n))
-    for j in range(n):
-        e = np.zeros((1, 2 * n))
-        e[0, j] = h
-        J[:, j] = (plant.accelerations(y + e, r, np.zeros_like(r))[0]
-                   - plant.accelerations(y - e, r, np.zeros_like(r))[0])[0] / (2 * h)
-    expect = -np.linalg.solve(plant.model.M, plant.model.K)
-    np.testing.assert_allclose(J, expect, atol=1e-5 * np.abs(expect).max())
+    assert np.abs(xdd).max() < 1e-9 * max(1.0, np.abs(plant._c0).max())     # of the static accelerations
+    # linearised there, the python-control plant is the whole of to_statespace(): A, B, C and D, each
+    # row within 1e-6 of its largest entry (the runway-rate inputs, which cancel in contact, give zero
+    # columns). Central differences of 1e-9: the orifice damping c_q v |v| differs in compression and
+    # rebound, a kink at v = 0 that leaves central differences an error of order (c_q v) / c, 5e-6 at
+    # 1e-6; rounding at 1e-9 stays near 1e-8 of a row.
+    x0 = np.r_[height * plant.rise, -plant.F @ r[0]]      # at rest: x' = 0, so x' - M^-1 C_r r = -F r
+    u0 = np.r_[r[0], np.zeros(na), np.zeros(ng)]
+    hx, hu = 1e-9, 1e-9
+    A, B = _central_jacobians(lambda x, u: sys.updfcn(0.0, x, u, {}), x0, u0, hx, hu)
+    C, D = _central_jacobians(lambda x, u: sys.outfcn(0.0, x, u, {})[:lin.noutputs], x0, u0, hx, hu)
+    k = ng + na
+    for name, got, want in (("A", A, lin.A), ("B", B[:, :k], lin.B), ("C", C, lin.C), ("D", D[:, :k], lin.D)):
+        _assert_rows_close(got, np.asarray(want), 1e-6, name)
+    scale = max(np.abs(lin.A).max(), np.abs(lin.B).max())
+    assert np.abs(B[:, k:]).max() < 1e-6 * scale and np.abs(D[:, k:]).max() < 1e-6 * np.abs(lin.D).max(initial=1.0)
 
 
 @profile
