@@ -360,6 +360,67 @@ def identifier(name: str, value) -> str:
     return value
 
 
+def regular_file_text(path, what: str = "a profile", error=ValueError) -> str:
+    """The UTF-8 text of a regular file; FIFOs, devices and directories refused without reading.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        The file.
+    what : str, optional
+        What the file must hold, for the message (``"a profile"``).
+    error : type, optional
+        Exception class of the refusals; default ``ValueError``.
+
+    Returns
+    -------
+    str
+        The text (a leading byte-order mark dropped).
+
+    Raises
+    ------
+    error
+        Naming the file: not a regular file (opened without blocking and
+        checked on the open descriptor, so ``/dev/zero`` or a FIFO is never
+        read), missing, or not UTF-8.
+
+    Examples
+    --------
+    >>> regular_file_text("/dev/zero")
+    Traceback (most recent call last):
+    ...
+    ValueError: /dev/zero: is a device; a profile must be a regular file
+    """
+    import os
+    import stat
+
+    flags = os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_NOCTTY", 0)
+    try:
+        fd = os.open(path, flags)
+    except IsADirectoryError:
+        raise error(f"{path}: is a directory; {what} must be a regular file") from None
+    except OSError as exc:
+        raise error(f"{path}: {exc.strerror or exc}") from None
+    try:
+        st = os.fstat(fd)
+        if not stat.S_ISREG(st.st_mode):
+            kind = ("a FIFO" if stat.S_ISFIFO(st.st_mode) else "a directory" if stat.S_ISDIR(st.st_mode)
+                    else "a device" if stat.S_ISCHR(st.st_mode) or stat.S_ISBLK(st.st_mode)
+                    else "not a regular file")
+            raise error(f"{path}: is {kind}; {what} must be a regular file")
+        chunks = []
+        while chunk := os.read(fd, 1 << 20):
+            chunks.append(chunk)
+    finally:
+        os.close(fd)
+    data = b"".join(chunks)
+    try:
+        return data.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        raise error(f"{path}: not UTF-8 text (byte {exc.start}: {data[exc.start:exc.start + 1]!r}); "
+                    f"save it as UTF-8") from None
+
+
 def text_table(header: Sequence[str], rows: Sequence[Sequence[str]]) -> str:
     """A plain-text table: right-aligned columns under a header and a rule.
 

@@ -248,6 +248,9 @@ def pole_zero_map(system: control.StateSpace, modes=None, delay_states=(), *,
                          f"draws s-plane damping rays and labels poles by rad/s: convert it "
                          f"first (e.g. with control.ss of the continuous plant)")
     limit = positive("limit", limit, "(relative to the largest pole)")
+    if modes is not None and not (hasattr(modes, "poles") and hasattr(modes, "dominant")):
+        raise ValueError(f"pole_zero_map: modes must be the DampedModes of the model "
+                         f"(aircraft_ss.analysis.damped_modes) or None, got {type(modes).__name__}")
     A = np.asarray(system.A, dtype=float)
     n = A.shape[0]
     Ab, (scale, _) = scipy.linalg.matrix_balance(A, permute=False, separate=True)

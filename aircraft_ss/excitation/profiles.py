@@ -21,7 +21,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .._checks import UNIFORM_RTOL, number, positive, uniform_grid
+from .._checks import UNIFORM_RTOL, number, positive, regular_file_text, uniform_grid
 from .._limits import check_samples
 from ..results import Result
 
@@ -564,11 +564,7 @@ def iso8608(roughness_class, length, seed=None, spacing=DEFAULT_SPACING, *, band
         raise ValueError(
             f"band {lo:g}-{hi:g} cycle/m holds no frequency of a {length:g} m profile "
             f"sampled every {dx:g} m")
-    if seed is not None and not isinstance(seed, (np.random.Generator, np.random.SeedSequence)) and (
-            isinstance(seed, (bool, np.bool_)) or not isinstance(seed, (int, np.integer)) or seed < 0):
-        raise ValueError(f"seed must be None, a non-negative integer or a numpy.random.Generator, "
-                         f"got {seed!r}")
-    rng = np.random.default_rng(seed)
+    rng = random_generator(seed)
     phase = rng.uniform(0.0, 2 * np.pi, size=k.size)
     amp = np.zeros(k.size)
     amp[keep] = np.sqrt(2 * level * (n[keep] / ISO8608_N0) ** -2 / (N * dx))
@@ -579,6 +575,35 @@ def iso8608(roughness_class, length, seed=None, spacing=DEFAULT_SPACING, *, band
 
 # ---------------------------------------------------------------------------
 # measured profiles
+
+
+def random_generator(seed) -> np.random.Generator:
+    """``numpy.random.default_rng(seed)``, the seed checked first.
+
+    Parameters
+    ----------
+    seed : None, int >= 0, numpy.random.SeedSequence or numpy.random.Generator
+        The seed of a random profile.
+
+    Returns
+    -------
+    numpy.random.Generator
+
+    Raises
+    ------
+    ValueError
+        Naming ``seed`` for anything else (a negative or fractional number, a string, a bool).
+
+    Examples
+    --------
+    >>> float(random_generator(2).uniform()) == float(np.random.default_rng(2).uniform())
+    True
+    """
+    if seed is not None and not isinstance(seed, (np.random.Generator, np.random.SeedSequence)) and (
+            isinstance(seed, (bool, np.bool_)) or not isinstance(seed, (int, np.integer)) or seed < 0):
+        raise ValueError(f"seed must be None, a non-negative integer or a numpy.random.Generator, "
+                         f"got {seed!r}")
+    return np.random.default_rng(seed)
 
 
 def from_csv(path, *, spacing=None, name=None) -> Profile:
@@ -626,11 +651,7 @@ def from_csv(path, *, spacing=None, name=None) -> Profile:
     >>> os.remove(path)
     """
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8-sig")
-    except UnicodeDecodeError as exc:
-        raise ValueError(f"{path}: not UTF-8 text (byte {exc.start}: "
-                         f"{exc.object[exc.start:exc.start + 1]!r}); save the profile as UTF-8") from None
+    text = regular_file_text(path, "a profile")
     rows: list[tuple[int, float, float]] = []
     first = True
     for lineno, line in enumerate(text.splitlines(), start=1):

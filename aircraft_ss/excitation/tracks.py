@@ -37,7 +37,7 @@ import numpy as np
 from scipy import special
 
 from .._checks import positive
-from .profiles import DEFAULT_SPACING, ISO8608_BAND, ISO8608_N0, Profile, iso8608_level, profile_grid
+from .profiles import DEFAULT_SPACING, ISO8608_BAND, ISO8608_N0, Profile, iso8608_level, profile_grid, random_generator
 
 __all__ = ["COHERENCES", "isotropic_coherence", "track_coherence", "two_track_profiles",
            "surface_profiles"]
@@ -207,7 +207,7 @@ def two_track_profiles(roughness_class, length, separation, seed=None, spacing=D
     keep = (n >= lo) & (n <= hi) & (k > 0) & (2 * k < N)
     if not keep.any():
         raise ValueError(f"band {lo:g}-{hi:g} cycle/m holds no frequency of a {length:g} m profile")
-    rng = np.random.default_rng(seed)
+    rng = random_generator(seed)
     phase = rng.uniform(0.0, 2 * np.pi, size=k.size)      # as iso8608 draws them
     phase2 = rng.uniform(0.0, 2 * np.pi, size=k.size)
     amp = np.zeros(k.size)
@@ -284,7 +284,7 @@ def surface_profiles(roughness_class, length, offsets, seed=None, spacing=DEFAUL
     keep = (n >= lo) & (n <= hi) & (k > 0) & (2 * k < N)
     if not keep.any():
         raise ValueError(f"band {lo:g}-{hi:g} cycle/m holds no frequency of a {length:g} m profile")
-    rng = np.random.default_rng(seed)
+    rng = random_generator(seed)
     phases = np.exp(1j * rng.uniform(0.0, 2 * np.pi, size=(z.size, k.size)))
     amp = np.zeros(k.size)
     amp[keep] = np.sqrt(2 * level * (n[keep] / ISO8608_N0) ** -2 / (N * dx))

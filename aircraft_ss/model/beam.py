@@ -50,6 +50,18 @@ FREE_FREE_BETA_L = (4.730040745, 7.853204624, 10.995607838, 14.137165491, 17.278
 CANTILEVER_BETA_L = (1.875104069, 4.694091133, 7.854757438, 10.995540735)
 
 
+def _element_values(name, value, unit):
+    """A 1-D float array of finite, positive element values, or a ValueError naming ``name``."""
+    try:
+        a = np.atleast_1d(np.asarray(value, dtype=float))
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be numbers ({unit}), got {value!r}") from None
+    bad = np.flatnonzero(~(np.isfinite(a) & (a > 0)))
+    if bad.size:
+        raise ValueError(f"{name}[{int(bad[0])}] = {a.ravel()[bad[0]]!r} must be finite and > 0 {unit}")
+    return a
+
+
 def element_stiffness(EI, L) -> np.ndarray:
     """Stiffness matrices of Euler-Bernoulli elements over ``[w_i, psi_i, w_j, psi_j]``.
 
@@ -71,8 +83,7 @@ def element_stiffness(EI, L) -> np.ndarray:
     >>> k[0, 0].tolist()
     [12.0, 6.0, -12.0, 6.0]
     """
-    EI = np.atleast_1d(np.asarray(EI, dtype=float))
-    L = np.atleast_1d(np.asarray(L, dtype=float))
+    EI, L = _element_values("EI", EI, "N*m^2"), _element_values("L", L, "m")
     one = np.ones_like(L)
     k = np.array([[12 * one, 6 * L, -12 * one, 6 * L],
                   [6 * L, 4 * L**2, -6 * L, 2 * L**2],
@@ -104,7 +115,7 @@ def element_mass(m, L) -> np.ndarray:
     6.0
     """
     m = np.atleast_1d(np.asarray(m, dtype=float))
-    L = np.atleast_1d(np.asarray(L, dtype=float))
+    L = _element_values("L", L, "m")
     one = np.ones_like(L)
     me = np.array([[156 * one, 22 * L, 54 * one, -13 * L],
                    [22 * L, 4 * L**2, 13 * L, -3 * L**2],

@@ -364,6 +364,7 @@ def calibrate_oleo(load, stiffness, damping, *, static_pressure=10e6, pressure_r
         if not number(f"{name} {label}", value, "-") > 1:
             raise ModelError(f"{name} {label} must be > 1, got {value!r}")
     n = positive(f"{name} polytropic", polytropic, "-")
+    friction_velocity = positive(f"{name} friction_velocity", friction_velocity, "m/s")
     ps = ps_gauge + P_ATM
     A = W / ps_gauge
     Vs = n * ps * A ** 2 / k

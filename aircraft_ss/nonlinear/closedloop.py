@@ -229,6 +229,8 @@ def closed_loop_run(plant: GroundPlant, design, profile, speed, duration, dt=1e-
                          f"{model.actuators}")
     V = positive("speed", speed, "m/s")
     T = positive("duration", duration, "s")
+    if not isinstance(limits, ActuatorLimits):
+        raise ValueError(f"limits must be an ActuatorLimits (force in N, lag in s), got {type(limits).__name__}")
     if design.dt:
         return _closed_loop_sampled(plant, design, profile, V, T, dt, limits)
     if method == "auto":

@@ -163,6 +163,7 @@ def drop_test(strut: OleoStrut, tyre: Tyre, mass, tyre_mass, sink_rate, lift=Non
     L = m * gravity if lift is None else number("lift", lift, "N")
     T = positive("duration", duration, "s")
     h = positive("dt", dt, "s")
+    gravity = positive("gravity", gravity, "m/s^2")
     s0 = (-mt * gravity - strut.preload) / strut.stop_stiffness
     N = int(math.ceil(T / h - 1e-9))
     check_samples(N + 1, "steps", f"duration = {T:g} s at dt = {h:g} s", bytes_per_sample=64.0)

@@ -7,7 +7,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from .._checks import number, positive
+from .._checks import flag, number, positive
 from .._limits import check_samples
 from ..exceptions import ModelError
 from .groundrun import ground_runs
@@ -115,6 +115,7 @@ def landing_run(plant: GroundPlant, sink_rate, duration=1.5, dt=2.5e-4, method="
     True
     """
     vs = positive("sink_rate (positive down)", sink_rate, "m/s")
+    strict = flag("strict", strict)
     method, engine = resolve_method(plant, method)
     dt, N = run_steps(plant, duration, dt, method)
     ng = len(plant.model.ground_inputs)
@@ -361,6 +362,7 @@ def taxi_runs(plant: GroundPlant, profiles, speed, duration=None, dt=1e-3, track
     from ..excitation.inputs import runway_geometry
 
     V = positive("speed", speed, "m/s")
+    strict = flag("strict", strict)
     profiles = list(profiles)
     if not profiles:
         raise ValueError("profiles must hold at least one runway")
@@ -424,6 +426,7 @@ def taxi_run(plant: GroundPlant, profile, speed, duration=None, dt=1e-3, tracks=
     >>> print(f"load factor {run.load_factor:.2f}, nose tyre airborne {run.airborne_time[0]:.3f} s")
     load factor 1.69, nose tyre airborne 0.036 s
     """
+    strict = flag("strict", strict)
     return taxi_runs(plant, [profile], speed, duration, dt, tracks, method=method, strict=strict)[0]
 
 
@@ -481,9 +484,10 @@ def takeoff_run(plant: GroundPlant, profile, liftoff_speed, acceleration, start_
     if not Vlo > V0:
         raise ValueError(f"liftoff_speed = {Vlo:g} m/s must exceed start_speed = {V0:g} m/s")
     a = positive("acceleration", acceleration, "m/s^2")
+    strict = flag("strict", strict)
     method, engine = resolve_method(plant, method)
     T = (Vlo - V0) / a
-    dt, N = run_steps(plant, T, dt, method, what=f"the time from {V0:g} to {Vlo:g} m/s at {a:g} m/s^2")
+    dt, N = run_steps(plant, T, dt, method, what=f"the time from {V0:g} to {Vlo:g} m/s at acceleration = {a:g} m/s^2")
     check_resolution(_ground_profiles(plant, profile, tracks)[1], Vlo, dt)
     check_contact(plant, Vlo, dt)
     th = np.minimum(np.arange(2 * N + 1) * dt / 2, T)

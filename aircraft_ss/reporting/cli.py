@@ -54,6 +54,9 @@ def check_args(args) -> str | None:
     if speed is not None and not (math.isfinite(speed) and 0 < speed <= MAX_SPEED):
         return (f"--speed: {speed!r} m/s is not a ground speed (give a finite speed > 0 and at "
                 f"most {MAX_SPEED:g} m/s, the speed of sound at sea level)")
+    dt = getattr(args, "dt", None)
+    if dt is not None and not (math.isfinite(dt) and dt > 0):
+        return f"--dt: {dt!r} s is not a time step (give a finite step > 0, or leave --dt out)"
     return None
 
 

@@ -39,6 +39,7 @@ import scipy.signal
 from .._checks import positive
 from ..excitation.profiles import Profile
 from ..results import Result
+from .profiles import plain_track
 
 __all__ = ["IRI_K1", "IRI_K2", "IRI_C", "IRI_MU", "IRI_SPEED", "IRI_BASE", "IRI_INITIAL_LENGTH",
            "M_PER_KM_TO_IN_PER_MI", "golden_car", "rectified_slope", "iri", "IRIResult"]
@@ -94,6 +95,8 @@ def golden_car(k1: float = IRI_K1, k2: float = IRI_K2, c: float = IRI_C, mu: flo
     >>> print(A[3].round(2).tolist(), B.round(1).tolist())
     [422.0, 40.0, -4775.33, -40.0] [0.0, 0.0, 0.0, 4353.3]
     """
+    k1, k2 = positive("k1", k1, "1/s^2"), positive("k2", k2, "1/s^2")
+    c, mu = positive("c", c, "1/s"), positive("mu", mu, "-")
     A = np.array([[0.0, 1.0, 0.0, 0.0],
                   [-k2, -c, k2, c],
                   [0.0, 0.0, 0.0, 1.0],
@@ -297,6 +300,7 @@ def iri(profile, segment: float = 100.0, track=0) -> IRIResult:
     """
     seg = positive("segment", segment, "m")
     if isinstance(profile, Profile):
+        plain_track(track)
         pieces, name, x0, x1 = [profile], profile.name, profile.distance[0], profile.distance[-1]
     else:
         pieces = profile.pieces(track)

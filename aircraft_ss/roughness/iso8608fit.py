@@ -28,6 +28,7 @@ import numpy as np
 
 from ..excitation.profiles import ISO8608_BAND, ISO8608_CLASSES, ISO8608_N0, Profile
 from ..results import Result
+from .profiles import plain_track
 
 __all__ = ["ISO8608Fit", "classify", "iso8608_class"]
 
@@ -201,10 +202,15 @@ def classify(profile, band=ISO8608_BAND, nperseg=None, track=0) -> ISO8608Fit:
     """
     import scipy.signal
 
+    if isinstance(profile, Profile):
+        plain_track(track)
     pieces = [profile] if isinstance(profile, Profile) else profile.pieces(track)
     name = profile.name if isinstance(profile, Profile) else \
         f"{profile.name} [{profile.tracks[profile.track_index(track)]}]"
-    lo, hi = (float(b) for b in band)
+    try:
+        lo, hi = (float(b) for b in band)
+    except (TypeError, ValueError):
+        raise ValueError(f"band must be two numbers (low, high) in cycle/m, got {band!r}") from None
     if not 0 < lo < hi:
         raise ValueError(f"band must be 0 < low < high (cycle/m), got {band!r}")
     dx = pieces[0].spacing if pieces else math.nan

@@ -31,7 +31,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .._checks import positive
+from .._checks import positive, regular_file_text
 from ..excitation.profiles import Profile, iso8608, one_minus_cosine, ramp
 from ..model.units import UnitError, parse_quantity
 from ..results import Result
@@ -47,6 +47,27 @@ ELEVATION_NAMES = ("elevation", "height", "elev", "z", "h")
 MISSING = ("nan", "na", "n/a", "-", "null", "none", "missing")
 #: Default gap threshold: a distance step longer than this many median steps is a gap.
 GAP_STEPS = 5.0
+
+
+def plain_track(track) -> None:
+    """Refuse a track other than the first (0) for a plain :class:`~aircraft_ss.excitation.profiles.Profile`.
+
+    Parameters
+    ----------
+    track : int or str
+        The track asked for.
+
+    Raises
+    ------
+    ValueError
+        Naming the track: a plain profile holds one track, index 0.
+
+    Examples
+    --------
+    >>> plain_track(0)
+    """
+    if isinstance(track, (bool, np.bool_)) or not isinstance(track, (int, np.integer)) or track != 0:
+        raise ValueError(f"track must be 0 for a Profile (it holds one track), got {track!r}")
 
 
 class ProfileError(ValueError):
@@ -420,12 +441,7 @@ def read_profile(path, *, distance=None, elevation=None, columns=None, distance_
     """
     path = Path(path)
     where = path.name
-    try:
-        text = path.read_text(encoding="utf-8-sig")
-    except UnicodeDecodeError as exc:
-        raise ProfileError(f"{where}: not UTF-8 text (byte {exc.start}); save the profile as UTF-8") from None
-    except OSError as exc:
-        raise ProfileError(f"{where}: cannot read it ({exc.strerror or exc})") from None
+    text = regular_file_text(path, "a profile", ProfileError)
     if detrend not in (None, "mean", "linear"):
         raise ValueError(f"detrend must be None, 'mean' or 'linear', got {detrend!r}")
 

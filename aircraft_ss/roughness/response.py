@@ -29,9 +29,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .._checks import flag, positive
+from .._checks import flag, number, positive
 from ..excitation.profiles import Profile
 from ..results import Result
+from .profiles import plain_track
 
 __all__ = ["RunResponse", "RunwayResponse", "runway_response", "default_speeds", "response_outputs"]
 
@@ -488,6 +489,7 @@ def _pieces(profile, track, tracks, min_length, notes):
         if tracks == 2:
             raise ValueError("tracks=2 needs a (left, right) pair of Profiles or a measured profile "
                              "with two tracks")
+        plain_track(track)
         return [_zeroed(profile)], profile.distance[0], profile.distance[-1]
     if isinstance(profile, (tuple, list)):
         if tracks != 2 or len(profile) != 2 or not all(isinstance(p, Profile) for p in profile):
@@ -600,6 +602,13 @@ def runway_response(profile, model=None, speeds=None, *, rotation_speed=None, co
     nonlinear = flag("nonlinear", nonlinear)
     from ..model.shipped import paper_model
     from ..nonlinear.groundrun import PILOT_LIMIT
+    from ..nonlinear.integrators import METHODS
+
+    dt = positive("dt", dt, "s")                          # checked whether or not the run is nonlinear
+    if method not in METHODS:
+        raise ValueError(f"method must be one of {', '.join(map(repr, METHODS))}, got {method!r}")
+    if number("min_length", min_length, "m") < 0:
+        raise ValueError(f"min_length must be >= 0 m, got {min_length!r}")
 
     model = paper_model() if model is None else model
     if speeds is None:

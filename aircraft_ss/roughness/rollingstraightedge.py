@@ -32,6 +32,7 @@ import numpy as np
 from ..excitation.profiles import Profile
 from ..model.units import UnitError, parse_quantity
 from ..results import Result
+from .profiles import plain_track
 
 __all__ = ["StraightedgeResult", "straightedge", "length_value"]
 
@@ -232,6 +233,7 @@ def straightedge(profile, length, limit=None, track=0) -> StraightedgeResult:
     L = length_value(length, "length")
     lim = None if limit is None else length_value(limit, "limit")
     if isinstance(profile, Profile):
+        plain_track(track)
         x, h, name = profile.distance, profile.height, profile.name
     else:
         k = profile.track_index(track)
