@@ -536,13 +536,15 @@ for kw in ({"outputs": ["nope"]}, {"inputs": ["r_x"]}, {"outputs": [""]}, {"outp
            {"inputs": [None]}):
     error("interconnections", f"subsystem({kw})", _sub(**kw), *[str(v) for v in kw.values()], *kw, "nope", "r_x")
 error("interconnections", "series_by_name of nothing", lambda: __import__(AL, fromlist=["x"]).series_by_name(),
-      "system")
+      "systems")
 error("interconnections", "series_by_name of a string", lambda: __import__(AL, fromlist=["x"]).series_by_name("a"),
-      "system", "StateSpace")
+      "systems", "StateSpace")
+error("interconnections", "series_by_name of a string and a system",
+      lambda: __import__(AL, fromlist=["x"]).series_by_name("a", _ss()), "systems[0]", "StateSpace")
 error("interconnections", "connect_by_name unknown input",
       lambda: __import__(AL, fromlist=["x"]).connect_by_name([_ss()], ["nope"], ["y_f"]), "nope")
 error("interconnections", "close_loop_by_name of a plant with itself",
-      lambda: __import__(AL, fromlist=["x"]).close_loop_by_name(_ss(), _ss()), "input", "output", "name")
+      lambda: __import__(AL, fromlist=["x"]).close_loop_by_name(_ss(), _ss()), "controller inputs")
 
 # -- pole maps ---------------------------------------------------------------------------------
 
@@ -583,6 +585,11 @@ for kw in ({"track": 5}, {"track": -1}, {"track": "a"}):
 for L in (NAN, -1.0, 0.0, 1e9):
     error("roughness", f"straightedge(length={L})",
           lambda L=L: __import__(RO, fromlist=["x"]).straightedge(_rprof(), L), "length")
+for tr in (1, -1, "left", True):
+    error("roughness", f"straightedge(track={tr!r}) of a one-track profile",
+          lambda tr=tr: __import__(RO, fromlist=["x"]).straightedge(_rprof(), 3.0, track=tr), "track")
+    error("roughness", f"classify(track={tr!r}) of a one-track profile",
+          lambda tr=tr: __import__(RO, fromlist=["x"]).classify(_rprof(), track=tr), "track")
 error("roughness", "straightedge(limit=nan)",
       lambda: __import__(RO, fromlist=["x"]).straightedge(_rprof(), 3.0, limit=NAN), "limit")
 for band in ((2.0, 1.0), (NAN, 1.0), (-1.0, 1.0), (0.0, 1.0), "all"):
@@ -671,6 +678,13 @@ for argv, words in ((("modes", "--model", "/dev/zero"), ("/dev/zero",)), (("mode
 # -- running and classifying -----------------------------------------------------------------------
 
 
+def names_entry(message: str, word) -> bool:
+    """Whether ``message`` names ``word`` as a whole word (case ignored): ``n`` is not in ``float``."""
+    import re
+
+    return re.search(rf"(?<![A-Za-z0-9_]){re.escape(str(word))}(?![A-Za-z0-9_])", message, re.IGNORECASE) is not None
+
+
 def _alarm(signum, frame):
     raise Hang()
 
@@ -691,8 +705,7 @@ def _outcome(case: Case, timeout: float) -> tuple[str, str]:
         message = f"{type(exc).__name__}: {exc}"
         if case.check is not None:
             return "misleading", f"valid input refused: {message}"
-        low = message.lower()
-        if any(str(w).lower() in low for w in case.names):
+        if any(names_entry(message, w) for w in case.names):
             return "clear error", message
         return "misleading", message
     finally:

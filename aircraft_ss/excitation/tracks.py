@@ -70,7 +70,10 @@ def isotropic_coherence(n, separation, waviness=2.0) -> np.ndarray:
     >>> print(isotropic_coherence([0.0, 0.1, 1.0], 3.0).round(4))
     [1.     0.3071 0.    ]
     """
-    n = np.asarray(n, dtype=float)
+    try:
+        n = np.asarray(n, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"n must be spatial frequencies (cycle/m), got {n!r}") from None
     if not np.all(np.isfinite(n) & (n >= 0)):
         raise ValueError("n must be finite and >= 0 cycle/m")
     d = float(separation)
