@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, NamedTuple
 
 import numpy as np
 
@@ -28,8 +28,7 @@ __all__ = ['GroundRun', 'GearExceedance', 'PILOT_LIMIT', 'ground_runs', 'gear_ex
 PILOT_LIMIT = 0.4 * G
 
 
-@dataclass(frozen=True)
-class GearExceedance:
+class GearExceedance(NamedTuple):
     """A run leaving what the gear model describes: one quantity of one gear beyond its limit.
 
     Attributes
@@ -58,7 +57,13 @@ class GearExceedance:
     limit: float
     unit: str
 
-    def __str__(self) -> str:
+    def describe(self) -> str:
+        """The exceedance in words: the gear, the quantity, its peak and limit, the first time, why.
+
+        Returns
+        -------
+        str
+        """
         what = f"gear {self.gear!r}: " if self.gear else ""
         why = {"strut stroke": "the bottoming stop engaged, a penalty spring whose loads no gear carries",
                "tyre deflection": "beyond the tyre's max_deflection, where its linear law no longer holds",
@@ -134,7 +139,7 @@ class GroundRun(Result):
         if not self.exceedances:
             return []
         return ([f"OUT OF MODEL: {len(self.exceedances)} gear limit(s) exceeded; the loads beyond "
-                 "are not those of a real gear"] + [f"  {e}" for e in self.exceedances])
+                 "are not those of a real gear"] + [f"  {e.describe()}" for e in self.exceedances])
 
     def headline(self) -> str:
         """One line: the run, its load factor, and OUT OF MODEL where a gear limit is exceeded.
@@ -399,7 +404,7 @@ def ground_runs(plant: GroundPlant, kind, t, Y, R, RD, lift, U=None, method="",
         for b, found in enumerate(beyond):
             if found:
                 raise ValueError(f"run {b} ({kind if isinstance(kind, str) else kind[b]}) leaves the gear "
-                                 f"model: " + "; ".join(map(str, found)))
+                                 f"model: " + "; ".join(e.describe() for e in found))
     out = []
     for b in range(Y.shape[1]):
         out.append(GroundRun(kind if isinstance(kind, str) else kind[b], t, tuple(g.name for g in plant.gears),

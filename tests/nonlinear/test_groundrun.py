@@ -113,7 +113,7 @@ def test_a_3_m_bump_is_flagged_out_of_model_and_refused_when_strict(which, reque
         assert e.limit == run.stroke_limit[g] == plant.laws[g].strut.stroke
         assert e.value == pytest.approx(run.stroke[g].max(), rel=1e-12)
         assert e.time == run.time[np.argmax(run.stroke[g] > e.limit)]
-        assert e.gear in str(e) and "strut stroke" in str(e)
+        assert e.gear in e.describe() and "strut stroke" in e.describe()
     first = struts[0]
     with pytest.raises(ValueError, match=rf"gear '{first.gear}': strut stroke .* from t = {first.time:.4g} s"):
         _bump_run(plant, 3.0, strict=True)
