@@ -37,6 +37,10 @@ class LinearComparison(Result):
         one) and peak pilot-station acceleration (m/s^2).
     tolerance : float
         Relative difference that marks the linear model invalid (-).
+    out_of_model : ndarray of bool, shape (len(amplitude),), optional
+        Whether the nonlinear run at each amplitude leaves the gear model
+        (``GroundRun.exceedances``: a strut on its bottoming stop, a tyre
+        beyond its data); None where not recorded.
     """
 
     kind: str
@@ -44,6 +48,11 @@ class LinearComparison(Result):
     nonlinear: np.ndarray
     linear: np.ndarray
     tolerance: float = 0.1
+    out_of_model: np.ndarray = None
+
+    def _beyond(self) -> np.ndarray:
+        return (np.zeros(len(self.amplitude), bool) if self.out_of_model is None
+                else np.asarray(self.out_of_model, bool))
 
     @property
     def difference(self) -> np.ndarray:
@@ -65,13 +74,15 @@ class LinearComparison(Result):
             ``amplitude`` (m or m/s), ``strut_nonlinear`` and ``strut_linear``
             (peak dynamic strut load, N), ``pilot_nonlinear`` and
             ``pilot_linear`` (m/s^2), their relative ``strut_difference`` and
-            ``pilot_difference`` (-), ``valid`` (both within the tolerance).
+            ``pilot_difference`` (-), ``valid`` (both within the tolerance),
+            ``out_of_model`` (the nonlinear run leaves the gear model).
         """
         return [{"amplitude": float(a), "strut_nonlinear": float(nl[0]), "strut_linear": float(li[0]),
                  "pilot_nonlinear": float(nl[1]), "pilot_linear": float(li[1]),
                  "strut_difference": float(d[0]), "pilot_difference": float(d[1]),
-                 "valid": bool((d <= self.tolerance).all())}
-                for a, nl, li, d in zip(self.amplitude, self.nonlinear, self.linear, self.difference)]
+                 "valid": bool((d <= self.tolerance).all()), "out_of_model": bool(o)}
+                for a, nl, li, d, o in zip(self.amplitude, self.nonlinear, self.linear, self.difference,
+                                           self._beyond())]
 
     def text(self) -> str:
         """Readable table (kN, m/s^2, %).
@@ -88,7 +99,21 @@ class LinearComparison(Result):
         bad = self.amplitude[(self.difference > self.tolerance).any(axis=1)]
         rows.append(f"linear model within {100 * self.tolerance:g} % " + (
             "except at " + ", ".join(f"{a:g}" for a in bad) if bad.size else "over the whole range"))
-        return "\n".join(rows)
+        return "\n".join(rows + self.verdicts())
+
+    def verdicts(self) -> list[str]:
+        """``OUT OF MODEL`` with the amplitudes whose nonlinear runs leave the gear model, or nothing.
+
+        Returns
+        -------
+        list of str
+        """
+        out = self.amplitude[self._beyond()]
+        if not out.size:
+            return []
+        return [f"OUT OF MODEL at {', '.join(f'{a:g}' for a in out)}: the nonlinear runs leave the gear "
+                f"model there (a strut on its bottoming stop or a tyre beyond its data); their loads are "
+                f"not those of a real gear"]
 
     def headline(self) -> str:
         """One line: the amplitudes compared.
@@ -200,7 +225,8 @@ def compare_bumps(plant: GroundPlant, heights, speed=20.0, length=5.0, dt=5e-4,
         nl.append([np.abs(run.strut_force - np.array([l.static_load for l in plant.laws])[:, None]).max(),
                    run.pilot_peak])
         li.append([np.abs(k[:, None] * s + c[:, None] * sd).max(), np.abs(out[floor]).max()])
-    return LinearComparison("bump height (m)", heights, np.array(nl), np.array(li), tolerance)
+    return LinearComparison("bump height (m)", heights, np.array(nl), np.array(li), tolerance,
+                            np.array([not run.within_model for run in runs]))
 
 
 def compare_landings(plant: GroundPlant, sink_rates, duration=1.0, dt=2.5e-4,
@@ -238,13 +264,14 @@ def compare_landings(plant: GroundPlant, sink_rates, duration=1.0, dt=2.5e-4,
     strokes, floor = _linear_outputs(plant)
     k = np.array([l.strut.stiffness(l.static_stroke) for l in plant.laws])
     c = np.array([l.strut.damping for l in plant.laws])
-    nl, li = [], []
+    nl, li, beyond = [], [], []
     for vs in rates:
         run = landing_run(plant, vs, duration=duration, dt=dt)
+        beyond.append(not run.within_model)
         lin = landing_impact(model, vs, run.time)
         out = dict(zip(lin.output_labels, lin.outputs))
         s = np.array([out[name] for name in strokes])
         sd = np.gradient(s, run.time, axis=1)
         nl.append([run.strut_force.max(), run.pilot_peak])
         li.append([np.abs(k[:, None] * s + c[:, None] * sd).max(), np.abs(out[floor]).max()])
-    return LinearComparison("sink rate (m/s)", rates, np.array(nl), np.array(li), tolerance)
+    return LinearComparison("sink rate (m/s)", rates, np.array(nl), np.array(li), tolerance, np.array(beyond))

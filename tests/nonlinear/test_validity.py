@@ -54,3 +54,11 @@ def test_a_model_with_other_actuator_names():
     renamed = GroundPlant(load_model(ROOT / "docs" / "examples" / "renamed.toml"))
     c = compare_bumps(renamed, [0.002])
     assert np.all(c.difference < 5e-3)
+
+
+def test_amplitudes_whose_runs_leave_the_gear_model_are_flagged(plant, bumps):
+    # small bumps stay within; a 1 m bump bottoms the nose strut (load factor about 8): the comparison says so
+    assert not any(r["out_of_model"] for r in bumps.table()) and bumps.verdicts() == []
+    big = compare_bumps(plant, [0.01, 1.0])
+    assert [r["out_of_model"] for r in big.table()] == [False, True]
+    assert big.verdicts() and big.verdicts()[0].startswith("OUT OF MODEL at 1:") and "OUT OF MODEL" in big.text()
