@@ -37,7 +37,7 @@ import numpy as np
 from scipy import special
 
 from .._checks import positive
-from .profiles import DEFAULT_SPACING, ISO8608_BAND, ISO8608_N0, Profile, iso8608_level, profile_grid
+from .profiles import DEFAULT_SPACING, ISO8608_BAND, ISO8608_N0, Profile, iso8608_level, profile_grid, random_generator
 
 __all__ = ["COHERENCES", "isotropic_coherence", "track_coherence", "two_track_profiles",
            "surface_profiles"]
@@ -70,7 +70,10 @@ def isotropic_coherence(n, separation, waviness=2.0) -> np.ndarray:
     >>> print(isotropic_coherence([0.0, 0.1, 1.0], 3.0).round(4))
     [1.     0.3071 0.    ]
     """
-    n = np.asarray(n, dtype=float)
+    try:
+        n = np.asarray(n, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"n must be spatial frequencies (cycle/m), got {n!r}") from None
     if not np.all(np.isfinite(n) & (n >= 0)):
         raise ValueError("n must be finite and >= 0 cycle/m")
     d = float(separation)
@@ -207,7 +210,7 @@ def two_track_profiles(roughness_class, length, separation, seed=None, spacing=D
     keep = (n >= lo) & (n <= hi) & (k > 0) & (2 * k < N)
     if not keep.any():
         raise ValueError(f"band {lo:g}-{hi:g} cycle/m holds no frequency of a {length:g} m profile")
-    rng = np.random.default_rng(seed)
+    rng = random_generator(seed)
     phase = rng.uniform(0.0, 2 * np.pi, size=k.size)      # as iso8608 draws them
     phase2 = rng.uniform(0.0, 2 * np.pi, size=k.size)
     amp = np.zeros(k.size)
@@ -284,7 +287,7 @@ def surface_profiles(roughness_class, length, offsets, seed=None, spacing=DEFAUL
     keep = (n >= lo) & (n <= hi) & (k > 0) & (2 * k < N)
     if not keep.any():
         raise ValueError(f"band {lo:g}-{hi:g} cycle/m holds no frequency of a {length:g} m profile")
-    rng = np.random.default_rng(seed)
+    rng = random_generator(seed)
     phases = np.exp(1j * rng.uniform(0.0, 2 * np.pi, size=(z.size, k.size)))
     amp = np.zeros(k.size)
     amp[keep] = np.sqrt(2 * level * (n[keep] / ISO8608_N0) ** -2 / (N * dx))

@@ -111,6 +111,15 @@ class ClosedLoopRun(Result):
         """Share of the time any actuator command exceeds the force limit (-)."""
         return float((np.abs(self.command) > self.limits.force).any(axis=0).mean())
 
+    def verdicts(self) -> list[str]:
+        """The run's verdicts: ``OUT OF MODEL`` where a gear limit is exceeded (``run.exceedances``).
+
+        Returns
+        -------
+        list of str
+        """
+        return self.run.verdicts()
+
     def text(self) -> str:
         """The result as text (also ``str()``).
 
@@ -232,6 +241,8 @@ def closed_loop_run(plant: GroundPlant, design, profile, speed, duration, dt=1e-
                          f"{model.actuators}")
     V = positive("speed", speed, "m/s")
     T = positive("duration", duration, "s")
+    if not isinstance(limits, ActuatorLimits):
+        raise ValueError(f"limits must be an ActuatorLimits (force in N, lag in s), got {type(limits).__name__}")
     if design.dt:
         return _closed_loop_sampled(plant, design, profile, V, T, dt, limits)
     method, engine = _resolve(method, engine)

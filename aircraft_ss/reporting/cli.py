@@ -57,6 +57,9 @@ def check_args(args) -> str | None:
     workers = getattr(args, "workers", None)
     if workers is not None and not 1 <= workers <= 64:
         return f"--workers: {workers!r} is not a number of processes (give 1 to 64)"
+    dt = getattr(args, "dt", None)
+    if dt is not None and not (math.isfinite(dt) and dt > 0):
+        return f"--dt: {dt!r} s is not a time step (give a finite step > 0, or leave --dt out)"
     return None
 
 
