@@ -489,9 +489,7 @@ answer("robust designs", "hinf_design(tol=1e-300) stops at float resolution", _h
 for kw in ({"tol": -1.0}, {"tol": NAN}, {"gamma": NAN}, {"gamma": -1.0}, {"gamma_max": 0.0},
            {"nmeas": -1}, {"ncon": 1000}, {"name": ""}):
     error("robust designs", f"hinf_design({kw})", _hinf(**kw), *kw, "float resolution")
-answer("robust designs", "discretize(fs='100') as 100 Hz", _call(AC, "discretize", lqr(), "100"),
-       lambda d: abs(d.dt - 0.01) < 1e-15)
-for fs in (NAN, 0.0, -100.0, INF):
+for fs in (NAN, 0.0, -100.0, INF, "100"):
     error("robust designs", f"discretize(fs={fs!r})", _call(AC, "discretize", lqr(), fs), "fs")
 error("robust designs", "compare with two designs of one name",
       lambda: __import__(AC, fromlist=["compare"]).compare(paper(), [lqr(), lqr()]), "name", "designs")

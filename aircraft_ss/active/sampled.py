@@ -80,7 +80,7 @@ def delay_line(names, delay: int, dt: float) -> control.StateSpace:
 
 
 def _check_fs(fs) -> float:
-    if isinstance(fs, bool):
+    if isinstance(fs, (bool, str, bytes)):   # "100" is not taken for 100 Hz: a number is asked for
         raise ValueError(f"fs: a sample rate in Hz, got {fs!r}")
     try:
         f = float(fs)

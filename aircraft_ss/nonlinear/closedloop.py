@@ -21,7 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .._checks import positive
+from .._checks import flag, positive
 from ..comfort.iso2631 import evaluate
 from ..exceptions import ModelError
 from ..results import Result
@@ -167,7 +167,7 @@ def closed_loop_run_plot(result, *, ax=None, fig=None):
 
 def closed_loop_run(plant: GroundPlant, design, profile, speed, duration, dt=1e-3,
                     limits: ActuatorLimits = ActuatorLimits(), method="auto",
-                    engine="auto") -> ClosedLoopRun:
+                    engine="auto", strict=False) -> ClosedLoopRun:
     """A taxi run of the nonlinear plant under an active-gear design.
 
     Parameters
@@ -208,6 +208,12 @@ def closed_loop_run(plant: GroundPlant, design, profile, speed, duration, dt=1e-
         vectorised numpy path; ``"auto"`` (default): numba where installed.
         Both give the same result to rounding. The other methods run on
         numpy.
+    strict : bool, optional
+        Raise a ``ValueError`` naming the gear, the quantity and the time
+        where the run leaves the gear model (as
+        :func:`~aircraft_ss.nonlinear.scenarios.taxi_run` does);
+        default False: the run finishes and its ``verdicts()`` say
+        ``OUT OF MODEL``.
 
     Returns
     -------
@@ -232,6 +238,16 @@ def closed_loop_run(plant: GroundPlant, design, profile, speed, duration, dt=1e-
     ``dt``, the controller updated at its own sample times from the sensors
     sampled there, its command held in between (zero-order hold).
     """
+    strict = flag("strict", strict)
+    result = _closed_loop_run(plant, design, profile, speed, duration, dt, limits, method, engine)
+    found = result.run.exceedances
+    if strict and found:
+        raise ValueError(f"the closed loop of {result.design!r} leaves the gear model: "
+                         + "; ".join(e.describe() for e in found))
+    return result
+
+
+def _closed_loop_run(plant, design, profile, speed, duration, dt, limits, method, engine) -> ClosedLoopRun:
     from ..active.designs import as_design
 
     model = plant.model

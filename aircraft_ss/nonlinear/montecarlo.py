@@ -39,6 +39,11 @@ class MonteCarloResult(Result):
         ISO 2631-1 weighted r.m.s. seat acceleration (m/s^2).
     method : str
         How the runs were integrated, ``"<method> (<engine>)"``.
+    out_of_model : ndarray of int, shape (runs,), optional
+        Gear limits each run exceeded (its ``GroundRun.exceedances``: a strut
+        on its bottoming stop, a tyre beyond its ``max_deflection``, a load
+        factor beyond the plant's ``load_factor_limit``); 0 within the gear
+        model. None where not recorded.
     """
 
     gears: tuple
@@ -48,6 +53,21 @@ class MonteCarloResult(Result):
     pilot_peak: np.ndarray
     a_w: np.ndarray
     method: str = ""
+    out_of_model: np.ndarray | None = None
+
+    def verdicts(self) -> list[str]:
+        """``OUT OF MODEL`` with the number of runs that left the gear model, or nothing.
+
+        Returns
+        -------
+        list of str
+        """
+        if self.out_of_model is None or not np.any(self.out_of_model):
+            return []
+        bad = int(np.count_nonzero(self.out_of_model))
+        return [f"OUT OF MODEL: {bad} of {len(self.load_factor)} runs exceeded a gear limit (runs "
+                f"{', '.join(str(k) for k in np.flatnonzero(self.out_of_model)[:10])}"
+                f"{', ...' if bad > 10 else ''}); their loads are not those of a real gear"]
 
     def table(self) -> list[dict]:
         """One row per run (the package's ``table()``: rows as dicts).
@@ -56,13 +76,16 @@ class MonteCarloResult(Result):
         -------
         list of dict
             ``run`` (index), ``load_factor`` (-), ``pilot_peak`` (m/s^2),
-            ``a_w`` (m/s^2) and, per gear ``g``, ``peak_strut_load_<g>`` (N)
-            and ``airborne_time_<g>`` (s).
+            ``a_w`` (m/s^2), ``out_of_model`` (gear limits exceeded, where
+            recorded) and, per gear ``g``, ``peak_strut_load_<g>`` (N) and
+            ``airborne_time_<g>`` (s).
         """
         out = []
         for k in range(len(self.load_factor)):
             row = {"run": k, "load_factor": float(self.load_factor[k]),
                    "pilot_peak": float(self.pilot_peak[k]), "a_w": float(self.a_w[k])}
+            if self.out_of_model is not None:
+                row["out_of_model"] = int(self.out_of_model[k])
             for i, g in enumerate(self.gears):
                 row[f"peak_strut_load_{g}"] = float(self.peak_strut_load[k, i])
                 row[f"airborne_time_{g}"] = float(self.airborne_time[k, i])
@@ -79,7 +102,9 @@ class MonteCarloResult(Result):
         rows = [f"{len(self.load_factor)} runs: load factor mean {self.load_factor.mean():.3f}, "
                 f"max {self.load_factor.max():.3f}; pilot station over 0.4 g in "
                 f"{int((self.pilot_peak > PILOT_LIMIT).sum())} runs; seat a_w mean {self.a_w.mean():.3g} m/s^2"
-                + (f" (integrated by {self.method})" if self.method else "")]
+                + (f" (integrated by {self.method})" if self.method else "")
+                + ("" if self.out_of_model is None or not np.any(self.out_of_model) else
+                   f"; OUT OF MODEL in {int(np.count_nonzero(self.out_of_model))} runs")]
         for i, g in enumerate(self.gears):
             rows.append(f"  {g:<8} peak strut load max {self.peak_strut_load[:, i].max() / 1e3:8.2f} kN, "
                         f"airborne max {self.airborne_time[:, i].max():.3f} s")
@@ -116,7 +141,8 @@ def _summaries(plant, profiles, speed, duration, dt, tracks, engine="auto", meth
     comfort = [r.comfort for r in runs]          # a property that filters the run: once each
     return (np.array([r.peak_strut_load for r in runs]), np.array([r.load_factor for r in runs]),
             np.array([r.airborne_time for r in runs]), np.array([r.pilot_peak for r in runs]),
-            np.array([c.a_w if c is not None else math.nan for c in comfort]))
+            np.array([c.a_w if c is not None else math.nan for c in comfort]),
+            np.array([len(r.exceedances) for r in runs], dtype=int))
 
 
 def monte_carlo(plant: GroundPlant, profiles, speed, duration=None, dt=1e-3, tracks=1, batch=16,
@@ -169,5 +195,6 @@ def monte_carlo(plant: GroundPlant, profiles, speed, duration=None, dt=1e-3, tra
     args = ([plant] * len(chunks), chunks, [speed] * len(chunks), [duration] * len(chunks),
             [dt] * len(chunks), [tracks] * len(chunks), [engine] * len(chunks), [method] * len(chunks))
     parts = list(map(_summaries, *args) if executor is None else executor.map(_summaries, *args))
-    cat = [np.concatenate([p[i] for p in parts]) for i in range(5)]
-    return MonteCarloResult(tuple(g.name for g in plant.gears), *cat, method=f"{method} ({engine})")
+    cat = [np.concatenate([p[i] for p in parts]) for i in range(6)]
+    return MonteCarloResult(tuple(g.name for g in plant.gears), *cat[:5], method=f"{method} ({engine})",
+                            out_of_model=cat[5])

@@ -119,3 +119,13 @@ def test_auto_takes_the_compiled_kernel_only_where_numba_is(plant, lqr, monkeypa
         closed_loop_run(plant, lqr, bump, 10.0, 0.2, engine="numba")
     with pytest.raises(ValueError, match="engine"):
         closed_loop_run(plant, lqr, bump, 10.0, 0.2, engine="fortran")
+
+
+def test_a_closed_loop_that_leaves_the_gear_model_says_so_or_raises_when_strict(plant, lqr):
+    wild = runway.one_minus_cosine(3.0, 5.0, total_length=40.0)
+    run = closed_loop_run(plant, lqr, wild, 20.0, 1.0)
+    assert run.run.exceedances and any(v.startswith("OUT OF MODEL") for v in run.verdicts())
+    with pytest.raises(ValueError, match="leaves the gear model: .*strut stroke"):
+        closed_loop_run(plant, lqr, wild, 20.0, 1.0, strict=True)
+    calm = runway.one_minus_cosine(0.01, 5.0, total_length=40.0)
+    assert not closed_loop_run(plant, lqr, calm, 20.0, 1.0, strict=True).run.exceedances

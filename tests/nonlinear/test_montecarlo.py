@@ -66,3 +66,19 @@ def test_table_rows_and_refusals(plant, runways, serial):
         monte_carlo(plant, [], V)
     with pytest.raises(ValueError, match="batch must be a positive integer"):
         monte_carlo(plant, runways, V, batch=0)
+
+
+def test_runs_that_leave_the_gear_model_are_counted_and_said(plant):
+    """A 3 m bump bottoms every strut: the Monte Carlo result counts that run and says OUT OF MODEL."""
+    from aircraft_ss.excitation import profiles
+    from aircraft_ss.nonlinear import monte_carlo
+
+    calm = profiles.one_minus_cosine(0.01, 5.0, total_length=40.0)
+    wild = profiles.one_minus_cosine(3.0, 5.0, total_length=40.0)
+    mc = monte_carlo(plant, [calm, wild, calm], 20.0, duration=1.0, batch=2)
+    assert mc.out_of_model[0] == 0 and mc.out_of_model[2] == 0 and mc.out_of_model[1] >= 1
+    assert mc.verdicts()[0].startswith("OUT OF MODEL: 1 of 3 runs") and "runs 1)" in mc.verdicts()[0]
+    assert "OUT OF MODEL in 1 runs" in mc.text()
+    assert [row["out_of_model"] for row in mc.table()] == list(mc.out_of_model)
+    quiet = monte_carlo(plant, [calm], 20.0, duration=1.0)
+    assert quiet.verdicts() == [] and "OUT OF MODEL" not in quiet.text()

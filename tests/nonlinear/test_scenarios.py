@@ -574,7 +574,8 @@ def bump():
 @pytest.mark.parametrize("call, match", [
     (lambda p, b: taxi_run(p, b, 20.0, duration=1e6), r"duration = 1e\+06 s at dt = 0.001 s would need 2e\+09"),
     (lambda p, b: landing_run(p, 2.0, duration=1e7), r"duration = 1e\+07 s at dt = 0.00025 s would need"),
-    (lambda p, b: takeoff_run(p, b, 10.0, 1e-6), r"the time from 0 to 10 m/s at acceleration = 1e-06 m/s\^2 = 1e\+07 s"),
+    (lambda p, b: takeoff_run(p, b, 10.0, 1e-6),
+     r"the time from 0 to 10 m/s at acceleration = 1e-06 m/s\^2 = 1e\+07 s"),
     (lambda p, b: landing_run(p, 2.0, dt=0), r"dt must be finite and > 0 s, got 0"),
     (lambda p, b: landing_run(p, 2.0, dt=float("nan")), r"dt must be finite and > 0 s, got nan"),
     (lambda p, b: taxi_run(p, b, 20.0, tracks=3), r"tracks=3 needs one profile per runway input, got Profile"),
