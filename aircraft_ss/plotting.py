@@ -651,7 +651,7 @@ def draw_pole_zero_map(pzmap, *, ax=None, full: bool = False, band_hz=RIDE_BAND_
 
 
 #: Names of version 0.1 that moved out of this module (grids are computed, not drawn).
-_RELOCATED = {"frequency_grid": "aircraft_ss.algorithms.grids.frequency_grid"}
+_RELOCATED = {"frequency_grid": "aircraft_ss.algorithms.grids.omega_grid"}
 
 
 def __getattr__(name):
@@ -661,5 +661,5 @@ def __getattr__(name):
         warn_deprecated(f"aircraft_ss.plotting.{name}", _RELOCATED[name])
         from .algorithms import grids
 
-        return getattr(grids, name)
+        return getattr(grids, _RELOCATED[name].rpartition('.')[2])
     raise AttributeError(f"module 'aircraft_ss.plotting' has no attribute {name!r}")

@@ -21,7 +21,7 @@ from _package import control_result_instances, public_modules
 
 import aircraft_ss
 from aircraft_ss import paper_model
-from aircraft_ss.algorithms.grids import frequency_grid
+from aircraft_ss.algorithms.grids import omega_grid
 from aircraft_ss.analysis.freevibration import damped_modes, free_vibration_study
 from aircraft_ss.analysis.polezero import ZERO_LIMIT, channel_zeros, pole_zero_map
 from aircraft_ss.plotting import MAX_CHANNELS, bode, channel_grid, display_scale, phase_branches, singular_value_plot
@@ -197,7 +197,7 @@ def test_active_bode_units_phases_and_styles(model):
 def test_bode_of_a_known_oscillator():
     wn, zeta = 2 * np.pi * 3.0, 0.1
     osc = control.tf([wn ** 2], [1, 2 * zeta * wn, wn ** 2])
-    w = frequency_grid(0.1, 30.0, 300)
+    w = omega_grid(0.1, 30.0, 300)
     H = np.asarray(control.frequency_response(osc, w).complex).ravel()
     cplt = bode([(w / (2 * np.pi), H, "oscillator"), (w / (2 * np.pi), -H, "inverted")],
                 magnitude_label="|x / x_0| (-)")
@@ -214,18 +214,18 @@ def test_bode_of_a_known_oscillator():
 def test_frequency_grid_is_the_default_everywhere():
     from aircraft_ss.analysis.transmissibility import DEFAULT_OMEGA
 
-    np.testing.assert_array_equal(DEFAULT_OMEGA, frequency_grid())
-    f = frequency_grid() / (2 * np.pi)
+    np.testing.assert_array_equal(DEFAULT_OMEGA, omega_grid())
+    f = omega_grid() / (2 * np.pi)
     assert f[0] == pytest.approx(0.1) and f[-1] == pytest.approx(100.0) and f.size == 1000
     with pytest.raises(ValueError, match="f_min < f_max"):
-        frequency_grid(10.0, 1.0)
+        omega_grid(10.0, 1.0)
     with pytest.raises(ValueError, match="integer >= 2"):
-        frequency_grid(1.0, 10.0, 1)
+        omega_grid(1.0, 10.0, 1)
 
 
 def test_mimo_summary_and_channel_warning(model):
     sys = model.to_statespace()
-    fr = aircraft_ss.modal_frequency_response(sys, frequency_grid(0.5, 20.0, 60))
+    fr = aircraft_ss.modal_frequency_response(sys, omega_grid(0.5, 20.0, 60))
     with warnings.catch_warnings():
         warnings.simplefilter("error")          # the warning comes before any drawing
         with pytest.raises(UserWarning, match="unreadable"):

@@ -213,10 +213,10 @@ def test_compare_without_designs_is_named():
 
 
 def test_lqr_with_an_absurd_weight_blames_the_weights_not_the_gain():
-    from aircraft_ss.active import lqr_design
+    from aircraft_ss.active import DEFAULT_WEIGHTS, lqr_design
 
-    with pytest.raises(ValueError, match=r"LQR Riccati .*seat=1e\+30"):
-        lqr_design(paper_model(), seat=1e30)
+    with pytest.raises(ValueError, match=r"LQR Riccati .*seat=1e\+15"):
+        lqr_design(paper_model(), weights=dict(DEFAULT_WEIGHTS, seat=1e15))
 
 
 def test_lqg_with_a_vanishing_noise_names_it():
@@ -425,7 +425,7 @@ def test_compare_nonlinear_refuses_two_designs_of_one_name():
     from aircraft_ss.nonlinear.closedloop import compare_nonlinear
 
     model = paper_model()
-    a, b = active.lqr_design(model), active.lqr_design(model, head=10.0)
+    a, b = active.lqr_design(model), active.lqr_design(model, weights=dict(active.DEFAULT_WEIGHTS, head=3.0))
     bump = profiles.one_minus_cosine(0.01, 5.0, total_length=30.0)
     with pytest.raises(ValueError, match=r"designs\[1\]: the name 'lqr' is that of designs\[0\]"):
         compare_nonlinear(GroundPlant(model), [a, b], bump, 10.0, 1.0)
@@ -493,10 +493,8 @@ def test_lqr_with_only_a_force_weight_is_the_zero_gain():
     import control
 
     from aircraft_ss.active import lqr_design
-    from aircraft_ss.active.optimal import DEFAULT_WEIGHTS
 
-    weights = {k: 0.0 for k in DEFAULT_WEIGHTS} | {"force": 1.0}
-    d = lqr_design(paper_model(), **weights)
+    d = lqr_design(paper_model(), weights={"force": 1.0})
     assert d.stable and not np.any(d.gain)
     # the zero gain is optimal: any other gain adds a positive force cost on a stable plant
     K, _, _ = control.lqr(np.array([[-1.0]]), np.array([[1.0]]), np.array([[0.0]]), np.array([[1.0]]))

@@ -366,7 +366,7 @@ class ComparisonResult(Result):
             m/s^2 per m).
         omega : array_like, optional
             Frequencies (rad/s); default
-            :func:`aircraft_ss.algorithms.grids.frequency_grid` (0.1-100 Hz).
+            :func:`aircraft_ss.algorithms.grids.omega_grid` (0.1-100 Hz).
         speed : float, optional
             Taxi speed for the wheelbase delay (m/s); default the first
             run's.
@@ -382,7 +382,7 @@ class ComparisonResult(Result):
             (deg) against frequency (Hz), one line style per design, the
             phases on consistent branches (:func:`aircraft_ss.plotting.bode`).
         """
-        from ..algorithms.grids import frequency_grid
+        from ..algorithms.grids import omega_grid
         from ..plotting import bode, signal_label, signal_unit
 
         any_design = next(iter(self.designs.values()))
@@ -392,7 +392,7 @@ class ComparisonResult(Result):
             raise ValueError(f"output: unknown signal {output!r}; have "
                              f"{', '.join(any_design.closed_loop.output_labels)}")
         speed = self.runs[0].speed if speed is None else check_speed(speed)
-        omega = frequency_grid() if omega is None else np.asarray(omega, float)
+        omega = omega_grid() if omega is None else np.asarray(omega, float)
         frds = [_runway_frd(d, output, omega, speed) for d in self.designs.values()]
         model = any_design.plant.model
         unit = signal_unit(model, output)

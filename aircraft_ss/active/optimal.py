@@ -2,51 +2,113 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import control
 import numpy as np
 
-from .._checks import check_speed, flag, identifier, non_negative, positive, text_table
+from .._checks import check_speed, flag, identifier, non_negative, positive, suggest, text_table
+from .._deprecation import warn_deprecated
 from ..algorithms import riccati as _solvers
 from ..excitation.profiles import ISO8608_BAND, ISO8608_N0
 from ..model.statespace import output_groups
 from ..results import Result
 from .designs import _as_plant, _finish, _with_state_outputs
-from .plant import ActivePlant, role_outputs, sensor_kind
+from .plant import ActivePlant, sensor_kind
 from .runs import roughness_level
+from .weights import inverse_unit, weight_terms
 
 if TYPE_CHECKING:
     from .designs import ActiveDesign
 
-__all__ = ['LQRCost', 'DEFAULT_WEIGHTS', 'lqr_cost', 'lqr_design', 'lqg_design']
+__all__ = ['LQRCost', 'DEFAULT_WEIGHTS', 'lqr_cost', 'lqr_design', 'lqg_design', 'legacy_weights']
 
 
-#: Default weights of the LQR cost (:func:`lqr_cost`): ``seat``, ``head``,
-#: ``bounce`` on accelerations (s^4/m^2), ``pitch``, ``roll`` on angular
-#: accelerations (s^4/rad^2), ``stroke``, ``tyre`` on deflections (1/m^2),
-#: ``force`` on actuator forces (1/N^2). Tuned so that on the class C runway
-#: at 10 m/s the seat ``a_w`` falls by about half with strokes of a few cm and
-#: forces of some ten kN (see the comparison in ``notebooks/06_active_gear``).
-_WEIGHT_UNITS = {"seat": "s^4/m^2", "head": "s^4/m^2", "bounce": "s^4/m^2", "pitch": "s^4/rad^2",
-                 "roll": "s^4/rad^2", "stroke": "1/m^2", "tyre": "1/m^2", "force": "1/N^2"}
-
+#: Default weights of the LQR cost (:func:`lqr_cost`), per signal in the inverse
+#: of its unit (:mod:`aircraft_ss.active.weights`): ``seat`` 1 per 0.32 m/s^2
+#: (``sqrt(10)`` s^2/m), ``head`` off, ``bounce`` 1 per 3.2 m/s^2, ``pitch`` and
+#: ``roll`` 1 per rad/s^2, ``stroke`` 1 per mm, ``tyre`` 1 per 0.1 m, ``force`` 1
+#: per 10 kN. The seat is not ``Wk``-weighted here (a static state feedback has
+#: no filter states). Tuned so that on the class C runway at 10 m/s the seat
+#: ``a_w`` falls by about half with strokes of a few cm and forces of some ten kN
+#: (see the comparison in ``notebooks/06_active_gear``).
 DEFAULT_WEIGHTS = {
-    "seat": 10.0,
+    "seat": 10.0 ** 0.5,
     "head": 0.0,
-    "bounce": 0.1,
+    "bounce": 0.1 ** 0.5,
     "pitch": 1.0,
     "roll": 1.0,
-    "stroke": 1e6,
-    "tyre": 1e2,
-    "force": 1e-8,
+    "stroke": 1 / 1e-3,
+    "tyre": 1 / 0.1,
+    "force": 1 / 1e4,
 }
+
+#: Units of the deprecated weights on squares (``lqr_cost(stroke=1e6)``, version 0.2).
+_SQUARE_UNITS = {"seat": "s^4/m^2", "head": "s^4/m^2", "bounce": "s^4/m^2", "pitch": "s^4/rad^2",
+                 "roll": "s^4/rad^2", "stroke": "1/m^2", "tyre": "1/m^2", "force": "1/N^2"}
+
+
+def legacy_weights(func: str, weights, legacy: dict):
+    """The LQR weights in the convention, from the new form or the deprecated squares.
+
+    Parameters
+    ----------
+    func : str
+        The calling function's name, for the messages.
+    weights : mapping or None
+        The weights given in the convention (per signal, in inverse units).
+    legacy : dict
+        The deprecated keyword weights on squares (``stroke=1e6``, 1/m^2);
+        each becomes its square root, the others take :data:`DEFAULT_WEIGHTS`,
+        with one ``DeprecationWarning`` giving the new call.
+
+    Returns
+    -------
+    weights : mapping or None
+        The weights to use (``None``: the defaults).
+    strict : bool
+        True if the user named the signals (a role the model lacks is then an
+        error), False for the defaults and the deprecated form (left out).
+
+    Raises
+    ------
+    TypeError
+        If both forms are given.
+    ValueError
+        For an unknown deprecated name or a negative weight.
+
+    Examples
+    --------
+    >>> import warnings
+    >>> with warnings.catch_warnings():
+    ...     warnings.simplefilter("ignore")
+    ...     w, strict = legacy_weights("lqr_design", None, {"stroke": 4e6})
+    >>> w["stroke"], strict
+    (2000.0, False)
+    """
+    if not legacy:
+        return weights, weights is not None
+    if weights is not None:
+        raise TypeError(f"{func}: give weights={{...}} or the deprecated weights on squares "
+                        f"({', '.join(legacy)}=...), not both")
+    unknown = [k for k in legacy if k not in DEFAULT_WEIGHTS]
+    if unknown:
+        raise ValueError(f"weights: unknown weight(s) {', '.join(map(repr, unknown))}"
+                         f"{suggest(unknown[0], DEFAULT_WEIGHTS)}; known: {', '.join(DEFAULT_WEIGHTS)}")
+    roots = {k: non_negative(f"{k} weight", v, _SQUARE_UNITS[k]) ** 0.5 for k, v in legacy.items()}
+    given = ", ".join(f"{k}={v:g}" for k, v in legacy.items())
+    new = ", ".join(f"{k}={v:.6g}" for k, v in roots.items())
+    warn_deprecated(f"{func}({given}) (weights on squares)",
+                    f"{func}(weights=dict(DEFAULT_WEIGHTS, {new})) (per signal, in the inverse "
+                    f"of its unit: docs/conventions.md)", stacklevel=4)
+    return dict(DEFAULT_WEIGHTS, **roots), False
 
 
 @dataclass(frozen=True, eq=False)
 class LQRCost(Result):
-    r"""Quadratic cost ``J = integral(z' W z + u' R_u u) dt`` as LQR matrices.
+    r"""Quadratic cost ``J = integral(sum (w_i z_i)^2 + sum (w_j u_j)^2) dt`` as LQR matrices.
 
     Attributes
     ----------
@@ -55,13 +117,15 @@ class LQRCost(Result):
     Cz, Dz : ndarray
         ``z = Cz X + Dz u`` (actuator columns only).
     W : ndarray
-        Diagonal output weights.
+        ``diag(w_i^2)``, the squared output weights.
     R_u : ndarray
-        Force weight ``force * I`` (1/N^2).
+        ``diag(w_j^2)``, the squared force weights (1/N^2).
     Q, R, N : ndarray
         ``Cz' W Cz``, ``Dz' W Dz + R_u``, ``Cz' W Dz``.
     weights : dict
-        The named weights used.
+        The weights by the names given (per signal, in the inverse of its unit).
+    terms : tuple of WeightTerm
+        Every weighted signal, with its weight, unit and size of one unit of cost.
     """
 
     outputs: tuple[str, ...]
@@ -73,6 +137,7 @@ class LQRCost(Result):
     R: np.ndarray
     N: np.ndarray
     weights: dict
+    terms: tuple = ()
 
     def text(self) -> str:
         """The result as text (also ``str()``).
@@ -81,41 +146,46 @@ class LQRCost(Result):
         -------
         str
         """
-        rows = [(o, f"{w:.3g}") for o, w in zip(self.outputs, np.diag(self.W))]
-        rows.append(("force (each u)", f"{self.R_u[0, 0]:.3g}"))
-        return "LQR cost  J = int z'Wz + u'R_u u dt\n" + text_table(("output", "weight"), rows)
+        rows = [(r["signal"], f"{r['weight']:.4g} {r['unit']}", f"{r['costs 1 at']:.4g} {r['of']}")
+                for r in self.table()]
+        return ("LQR cost  J = int sum (w z)^2 dt, one unit of cost per 1/w of each signal "
+                "(accelerations not ISO-weighted)\n"
+                + text_table(("signal", "weight w", "costs 1 at"), rows))
 
     def table(self) -> list[dict]:
-        """One row per weighted signal: the output (or the forces) and its weight.
+        """One row per weighted signal: its weight, the weight's unit and the size that costs 1.
 
         Returns
         -------
         list of dict
         """
-        rows = [{"signal": o, "weight": float(w)} for o, w in zip(self.outputs, np.diag(self.W))]
-        rows.append({"signal": "force (each u)", "weight": float(self.R_u[0, 0])})
-        return rows
+        return [{"signal": t.signal, "weight": t.weight, "unit": inverse_unit(t.unit),
+                 "costs 1 at": t.size, "of": t.unit, "weighted as": t.key} for t in self.terms]
 
 
-def lqr_cost(model, *, occupant: str | None = None, **weights: float) -> LQRCost:
+def lqr_cost(model, *, weights=None, occupant: str | None = None, **legacy: float) -> LQRCost:
     r"""The ride-comfort LQR cost on plant outputs and actuator forces.
 
     Parameters
     ----------
     model : Model or ActivePlant
         The model with actuators, or its :func:`active_plant`.
+    weights : mapping, optional
+        Per named signal, the inverse of the size that costs one unit
+        (:mod:`aircraft_ss.active.weights`, the convention of every design):
+        roles ``seat``, ``head``, ``bounce`` (s^2/m, on the accelerations,
+        not ISO-weighted), ``pitch``, ``roll`` (s^2/rad), ``stroke``, ``tyre``
+        (1/m, each gear), ``force`` (1/N, each actuator), or any plant output
+        or actuator by name. Only the signals named are weighted; default
+        :data:`DEFAULT_WEIGHTS` (tweak it with ``dict(DEFAULT_WEIGHTS, seat=5)``).
+        All finite and ``>= 0``; 0 leaves a signal out.
     occupant : str, optional
         The occupant (:attr:`Model.topology`) whose seat and head the
         ``seat`` and ``head`` weights act on; default the first declared.
-    **weights : float
-        Any of ``seat`` (on the occupant's seat acceleration), ``head`` (its
-        head acceleration), ``bounce`` (the fuselage bounce acceleration),
-        all s^4/m^2; ``pitch``, ``roll`` (the fuselage angular accelerations),
-        s^4/rad^2; ``stroke`` (each gear stroke) and ``tyre`` (each tyre
-        deflection), 1/m^2; ``force`` (each actuator force), 1/N^2. Missing
-        ones take :data:`DEFAULT_WEIGHTS`; all must be finite and ``>= 0``.
-        Terms whose output the model lacks (``roll`` in the ``"vertical"``
-        variant) are dropped.
+    **legacy : float
+        Deprecated: the weights on squares of version 0.2 (``stroke=1e6``,
+        1/m^2), each the square of the new weight, the others at their
+        defaults; a ``DeprecationWarning`` gives the new call.
 
     Returns
     -------
@@ -124,60 +194,61 @@ def lqr_cost(model, *, occupant: str | None = None, **weights: float) -> LQRCost
     Raises
     ------
     ValueError
-        For an unknown weight name or a negative / non-finite weight, or if
-        ``R`` is not positive definite (give ``force > 0``).
+        For an unknown signal name or a negative / non-finite weight, or if
+        ``R`` is not positive definite (give a ``force`` weight).
 
     Notes
     -----
-    With ``z = Cz X + Dz u`` (the accelerations depend on ``u`` directly) the
-    cost :math:`J = \int z^T W z + u^T R_u u \, dt` is, in LQR form,
+    With ``z = Cz X + Dz u`` (the accelerations depend on ``u`` directly) and
+    the squared weights ``W = diag(w_i^2)``, ``R_u = diag(w_j^2)``, the cost
+    :math:`J = \int z^T W z + u^T R_u u \, dt` is, in LQR form,
 
     .. math::
 
         J = \int X^T Q X + 2 X^T N u + u^T R u \, dt,\quad
         Q = C_z^T W C_z,\; N = C_z^T W D_z,\; R = D_z^T W D_z + R_u.
 
-    The runway columns of the plant are ignored: the regulator is designed
-    on the actuator channel only.
+    Roles whose signal the model lacks (``roll`` in the ``"vertical"``
+    variant) are left out of the defaults. The runway columns of the plant
+    are ignored: the regulator is designed on the actuator channel only.
 
     Examples
     --------
     >>> from aircraft_ss import paper_model
-    >>> cost = lqr_cost(paper_model(), seat=1.0)
-    >>> cost.outputs[:3]
-    ('y_s_ddot', 'y_f_ddot', 'theta_ddot')
-    >>> cost.Q.shape, cost.R.shape, cost.N.shape
-    ((22, 22), (3, 3), (22, 3))
+    >>> cost = lqr_cost(paper_model(), weights={"seat": 1.0, "stroke": 1 / 0.05, "force": 1e-4})
+    >>> cost.outputs
+    ('y_s_ddot', 'stroke_n', 'stroke_l', 'stroke_r')
+    >>> cost.Q.shape, cost.R.shape, cost.N.shape, float(cost.W[1, 1])
+    ((22, 22), (3, 3), (22, 3), 400.0)
     """
+    weights, strict = legacy_weights("lqr_cost", weights, legacy)
+    return _cost(model, weights, strict, occupant)
+
+
+def _cost(model, weights, strict: bool, occupant) -> LQRCost:
     plant = _as_plant(model)
-    unknown = [k for k in weights if k not in DEFAULT_WEIGHTS]
-    if unknown:
-        raise ValueError(f"weights: unknown weight(s) {', '.join(map(repr, unknown))}; "
-                         f"known: {', '.join(DEFAULT_WEIGHTS)}")
-    w = dict(DEFAULT_WEIGHTS)
-    for k, v in weights.items():
-        w[k] = non_negative(f"{k} weight", v, _WEIGHT_UNITS[k])
+    terms = weight_terms(plant, weights, defaults=DEFAULT_WEIGHTS, occupant=occupant,
+                         strict=strict)
     sysp = plant.system
-    groups = output_groups(plant.model)
-    single = role_outputs(plant.model, occupant)
-    terms = [(single[k], k) for k in ("seat", "head", "bounce", "pitch", "roll")]
-    terms += [(o, "stroke") for o in groups["stroke"]] + [(o, "tyre") for o in groups["tyre"]]
-    terms = [(o, k) for o, k in terms if o in sysp.output_labels and w[k] > 0]
     ui = [sysp.input_labels.index(u) for u in plant.controls]
-    idx = [sysp.output_labels.index(o) for o, _ in terms]
+    zt = [t for t in terms if t.signal not in plant.controls]
+    ut = {t.signal: t.weight for t in terms if t.signal in plant.controls}
+    idx = [sysp.output_labels.index(t.signal) for t in zt]
     Cz = sysp.C[idx]
     Dz = sysp.D[idx][:, ui]
-    Wd = np.diag([w[k] for _, k in terms])
-    R_u = w["force"] * np.eye(len(ui))
+    Wd = np.diag([t.weight ** 2 for t in zt])
+    R_u = np.diag([ut.get(u, 0.0) ** 2 for u in plant.controls])
     Q = Cz.T @ Wd @ Cz
     R = Dz.T @ Wd @ Dz + R_u
     N = Cz.T @ Wd @ Dz
     Q, R = (Q + Q.T) / 2, (R + R.T) / 2
     if np.linalg.eigvalsh(R).min() <= 1e-14 * max(np.abs(R).max(), 1e-300):
-        raise ValueError("force: R = Dz' W Dz + force*I is not positive definite; give force > 0")
-    return LQRCost(tuple(o for o, _ in terms), Cz, Dz, Wd, R_u, Q, R, N, w)
-
-
+        raise ValueError("force: R = Dz' W Dz + force*I is not positive definite; give a force "
+                         "weight > 0")
+    named = dict(DEFAULT_WEIGHTS if weights is None else
+                 weights if isinstance(weights, Mapping) else {t.key: t.weight for t in terms})
+    return LQRCost(tuple(t.signal for t in zt), Cz, Dz, Wd, R_u, Q, R, N,
+                   {k: float(v) for k, v in named.items()}, terms)
 
 
 def _check_gain(gain, plant: ActivePlant) -> np.ndarray:
@@ -190,14 +261,17 @@ def _check_gain(gain, plant: ActivePlant) -> np.ndarray:
     return K
 
 
-def lqr_design(model, *, gain=None, name: str = "lqr", allow_unstable: bool = False,
-               occupant: str | None = None, **weights: float) -> ActiveDesign:
+def lqr_design(model, *, weights=None, gain=None, name: str = "lqr", allow_unstable: bool = False,
+               occupant: str | None = None, **legacy: float) -> ActiveDesign:
     r"""Full-state LQR on the ride-comfort cost of :func:`lqr_cost`.
 
     Parameters
     ----------
     model : Model or ActivePlant
         The model with actuators, or its :func:`active_plant`.
+    weights : mapping, optional
+        Cost weights per named signal, in the inverse of its unit (see
+        :func:`lqr_cost`); default :data:`DEFAULT_WEIGHTS`.
     gain : array_like, shape (n_act, 2n), optional
         A user state-feedback gain (N per state unit) instead of the LQR
         solution; it is checked for closed-loop stability.
@@ -208,8 +282,8 @@ def lqr_design(model, *, gain=None, name: str = "lqr", allow_unstable: bool = Fa
         Warn instead of raising :class:`UnstableDesignError`.
     occupant : str, optional
         The occupant of the ``seat`` and ``head`` weights (see :func:`lqr_cost`).
-    **weights : float
-        Cost weights, see :func:`lqr_cost` and :data:`DEFAULT_WEIGHTS`.
+    **legacy : float
+        Deprecated weights on squares (see :func:`lqr_cost`).
 
     Returns
     -------
@@ -241,10 +315,11 @@ def lqr_design(model, *, gain=None, name: str = "lqr", allow_unstable: bool = Fa
     >>> d.stable, d.gain.shape
     (True, (3, 22))
     """
+    weights, strict = legacy_weights("lqr_design", weights, legacy)
     allow_unstable = flag("allow_unstable", allow_unstable)
     plant = _as_plant(model)
     identifier("name", name)
-    cost = lqr_cost(plant, occupant=occupant, **weights)
+    cost = _cost(plant, weights, strict, occupant)
     K = _lqr_gain(plant, cost) if gain is None else _check_gain(gain, plant)
     sysplant = _with_state_outputs(plant)
     ctrl = control.ss(np.zeros((0, 0)), np.zeros((0, K.shape[1])), np.zeros((K.shape[0], 0)), -K,
@@ -284,7 +359,7 @@ def _lqr_gain(plant: ActivePlant, cost: LQRCost) -> np.ndarray:
 def lqg_design(model, *, gain=None, speed: float = 10.0, roughness_class: float | str = "C",
                acc_noise: float = 1e-3, rate_noise: float = 1e-4, stroke_noise: float = 1e-5,
                name: str = "lqg", allow_unstable: bool = False, occupant: str | None = None,
-               **weights: float) -> ActiveDesign:
+               weights=None, **legacy: float) -> ActiveDesign:
     r"""LQG: the LQR of :func:`lqr_design` on a Kalman estimate from the sensors.
 
     Parameters
@@ -311,8 +386,11 @@ def lqg_design(model, *, gain=None, speed: float = 10.0, roughness_class: float 
         Warn instead of raising :class:`UnstableDesignError`.
     occupant : str, optional
         The occupant of the ``seat`` and ``head`` weights (see :func:`lqr_cost`).
-    **weights : float
-        LQR cost weights, see :func:`lqr_cost`.
+    weights : mapping, optional
+        LQR cost weights per named signal, in the inverse of its unit (see
+        :func:`lqr_cost`); default :data:`DEFAULT_WEIGHTS`.
+    **legacy : float
+        Deprecated weights on squares (see :func:`lqr_cost`).
 
     Returns
     -------
@@ -373,6 +451,7 @@ def lqg_design(model, *, gain=None, speed: float = 10.0, roughness_class: float 
     >>> d.stable, d.controller.nstates, d.controller.input_labels[-1]
     (True, 25, 'floor_ddot')
     """
+    weights, strict = legacy_weights("lqg_design", weights, legacy)
     allow_unstable = flag("allow_unstable", allow_unstable)
     plant = _as_plant(model)
     identifier("name", name)
@@ -383,7 +462,7 @@ def lqg_design(model, *, gain=None, speed: float = 10.0, roughness_class: float 
                              ("rate_noise", rate_noise, "m/s/sqrt(Hz)"),
                              ("stroke_noise", stroke_noise, "m/sqrt(Hz)")):
         noise[arg.split("_")[0]] = positive(arg, value, unit)
-    cost = lqr_cost(plant, occupant=occupant, **weights)
+    cost = _cost(plant, weights, strict, occupant)
     K = _lqr_gain(plant, cost) if gain is None else _check_gain(gain, plant)
     cost_w = cost.weights
     sysp = plant.system

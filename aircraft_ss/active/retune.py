@@ -51,7 +51,7 @@ def compare_robustness(results) -> str:
 
 def robust_lqr(model, box: ParameterBox, *, tune=("seat", "stroke"), roughness_class: str = "C",
                speed: float = 10.0, n_freq: int = 600, name: str = "lqr_robust",
-               maxiter: int = 40, **weights):
+               maxiter: int = 40, weights=None, **legacy):
     r"""LQR weights re-tuned for the worst case over a parameter box (min-max over the vertices).
 
     Parameters
@@ -61,8 +61,8 @@ def robust_lqr(model, box: ParameterBox, *, tune=("seat", "stroke"), roughness_c
     box : ParameterBox
         The uncertain parameters.
     tune : sequence of str, optional
-        The weights of :data:`aircraft_ss.active.DEFAULT_WEIGHTS` to tune
-        (each by a factor, in log); default ``("seat", "stroke")``.
+        The names in the starting weights to tune (each by a factor, in
+        log); default ``("seat", "stroke")``.
     roughness_class, speed : optional
         Runway of the a_w (ISO 8608 class, m/s); default class C, 10 m/s.
     n_freq : int, optional
@@ -71,8 +71,13 @@ def robust_lqr(model, box: ParameterBox, *, tune=("seat", "stroke"), roughness_c
         Design name; default ``"lqr_robust"``.
     maxiter : int, optional
         Iterations of the Nelder-Mead search; default 40.
-    **weights : float
-        Starting weights (the others from :data:`~aircraft_ss.active.DEFAULT_WEIGHTS`).
+    weights : mapping, optional
+        Starting weights, per named signal in the inverse of its unit (as
+        :func:`~aircraft_ss.active.lqr_design`); default
+        :data:`~aircraft_ss.active.DEFAULT_WEIGHTS`.
+    **legacy : float
+        Deprecated starting weights on squares (``stroke=1e6``, the others at
+        their defaults), as :func:`~aircraft_ss.active.lqr_cost` took them.
 
     Returns
     -------
@@ -83,7 +88,8 @@ def robust_lqr(model, box: ParameterBox, *, tune=("seat", "stroke"), roughness_c
     -----
     The objective is the largest seat ``a_w`` over the nominal point and the
     box's vertices (an unstable closed loop counts as infinitely bad), with
-    each tuned weight ``w_k = w_k^0 e^{x_k}``, minimised over ``x`` by
+    each tuned term of the cost scaled by ``e^{x_k}`` (the weight
+    ``w_k = w_k^0 e^{x_k / 2}``), minimised over ``x`` by
     Nelder-Mead from ``x = 0``. A vertex search: a worst case inside the box
     is checked afterwards with :func:`robustness_study` on a grid.
 
@@ -97,12 +103,13 @@ def robust_lqr(model, box: ParameterBox, *, tune=("seat", "stroke"), roughness_c
     >>> d.kind, d.stable
     ('lqr', True)
     """
-    from .optimal import DEFAULT_WEIGHTS, lqr_design
+    from .optimal import DEFAULT_WEIGHTS, legacy_weights, lqr_design
 
-    unknown = [k for k in tune if k not in DEFAULT_WEIGHTS]
+    weights, _ = legacy_weights("robust_lqr", weights, legacy)
+    start = dict(DEFAULT_WEIGHTS if weights is None else weights)
+    unknown = [k for k in tune if k not in start]
     if unknown or not tune:
-        raise ValueError(f"tune: unknown weight(s) {unknown}; tune some of {', '.join(DEFAULT_WEIGHTS)}")
-    start = dict(DEFAULT_WEIGHTS, **weights)
+        raise ValueError(f"tune: unknown weight(s) {unknown}; tune some of {', '.join(start)}")
     points, kind = _points(box, None, 0, 0)
     sub = ParameterBox(model, box.parameters)
     cls = roughness_class.strip().upper()
@@ -110,12 +117,12 @@ def robust_lqr(model, box: ParameterBox, *, tune=("seat", "stroke"), roughness_c
     def weights_at(x):
         w = dict(start)
         for k, xi in zip(tune, x):
-            w[k] = start[k] * math.exp(float(np.clip(xi, -12, 12)))
+            w[k] = start[k] * math.exp(float(np.clip(xi, -12, 12)) / 2)
         return w
 
     def objective(x):
         try:
-            d = lqr_design(model, name=name, **weights_at(x))
+            d = lqr_design(model, name=name, weights=weights_at(x))
         except (ValueError, np.linalg.LinAlgError):
             return 1e6
         (res,), _ = _study(sub, [d], points, kind, cls, speed, n_freq, None)
@@ -126,4 +133,4 @@ def robust_lqr(model, box: ParameterBox, *, tune=("seat", "stroke"), roughness_c
                                   options={"maxiter": int(maxiter), "xatol": 1e-3, "fatol": 1e-5,
                                            "initial_simplex": np.vstack([np.zeros(len(tune)),
                                                                          np.eye(len(tune))])})
-    return lqr_design(model, name=name, **weights_at(res.x))
+    return lqr_design(model, name=name, weights=weights_at(res.x))

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
@@ -11,7 +11,8 @@ import control
 import numpy as np
 import scipy.linalg
 
-from .._checks import identifier, number, positive
+from .._checks import identifier, positive, suggest
+from .._deprecation import legacy_keyword
 from ..algorithms.synthesis import (
     GammaNotReachedError,
     GeneralizedPlant,
@@ -26,7 +27,6 @@ from ..algorithms.synthesis import (
     hinf_riccati,
     standard_form,
 )
-from ..comfort.randomrunway import occupant_outputs
 from ..comfort.weightings import weighting_sections
 from ..excitation.inputs import pade_delay, runway_geometry
 from ..excitation.profiles import ISO8608_BAND, ISO8608_N0
@@ -35,6 +35,7 @@ from ..results import Result
 from .designs import closed_loop_design
 from .plant import ActivePlant, active_plant, sensor_kind
 from .runs import roughness_level
+from .weights import weight_terms
 
 if TYPE_CHECKING:
     from ..algorithms.synthesis import StandardForm
@@ -70,59 +71,23 @@ def _noise_density(name, noise, floors=()):
     return noise[sensor_kind(name, floors)]
 
 
-def _performance_terms(plant, performance, occupant=None):
-    """(z name, plant output, weight, weighted-by-Wk) for every performance entry."""
-    if performance is None:
-        performance = DEFAULT_PERFORMANCE
-    if isinstance(performance, str):
-        performance = [performance]
-    if not isinstance(performance, Mapping):
-        performance = {k: DEFAULT_PERFORMANCE.get(k, 1.0) for k in performance}
-    if not performance:
-        raise ValueError("performance: give at least one performance output")
-    groups = output_groups(plant.model)
-    outputs = plant.system.output_labels
-    known = ["seat", "head", "stroke", "tyre", "force"]
-    terms = []
-    for key, weight in performance.items():
-        if not isinstance(key, str):
-            raise ValueError(f"performance: names must be strings, got {key!r}")
-        w = number(f"performance[{key!r}]", weight, "1/unit of the output")
-        if w <= 0:
-            raise ValueError(f"performance[{key!r}]: the weight must be > 0, got {weight!r}")
-        if key in ("seat", "head"):
-            if not plant.model.topology.occupants:
-                raise ValueError(f"performance: {key!r} needs an occupant, which the "
-                                 f"{plant.model.variant!r} variant does not have")
-            seat, head = occupant_outputs(plant.model, occupant)
-            out = seat if key == "seat" else head
-            if out not in outputs:
-                raise ValueError(f"performance: {key!r} needs the output {out!r}, which the "
-                                 f"{plant.model.variant!r} variant does not have")
-            terms.append((f"z_{key}", out, w, True))
-        elif key in ("stroke", "tyre"):
-            terms += [(f"z_{o}", o, w, False) for o in groups[key]]
-        elif key == "force":
-            terms += [(f"z_{u}", u, w, False) for u in plant.controls]
-        elif key in outputs:
-            terms.append((f"z_{key}", key, w, False))
-        else:
-            raise ValueError(f"performance: unknown performance output {key!r}; have "
-                             f"{', '.join(known)} or any plant output: {', '.join(outputs)}")
-    names = [t[0] for t in terms]
-    dup = sorted({n for n in names if names.count(n) > 1})
-    if dup:
-        raise ValueError(f"performance: output(s) {', '.join(dup)} given twice")
-    return terms
+def _performance_terms(plant, weights, occupant=None):
+    """(z name, plant output, weight, weighted-by-Wk) for every weighted signal."""
+    terms = weight_terms(plant, weights, defaults=DEFAULT_PERFORMANCE, occupant=occupant,
+                         iso_roles=("seat", "head"))
+    if not terms:
+        raise ValueError("weights: give at least one weighted signal")
+    return [(f"z_{t.key}" if t.iso else f"z_{t.signal}", t.signal, t.weight, bool(t.iso))
+            for t in terms]
 
 
-def generalized_plant(model, performance=None, *, speed: float = 10.0,
+def generalized_plant(model, weights=None, *, speed: float = 10.0,
                       roughness_class: float | str = "C", pade_order: int = 10,
                       sensors: str | Sequence[str] = "realistic", acc_noise: float = 1e-3,
                       rate_noise: float = 1e-4, stroke_noise: float = 1e-5,
                       name: str = "P", occupant: str | None = None, actuator=None,
                       rolloff=None, delay: float = 0.0, delay_order: int = 2,
-                      load=None) -> GeneralizedPlant:
+                      load=None, **legacy) -> GeneralizedPlant:
     r"""The generalized plant of the active gear: runway and sensor noise to weighted outputs.
 
     Parameters
@@ -130,14 +95,17 @@ def generalized_plant(model, performance=None, *, speed: float = 10.0,
     model : Model or ActivePlant
         The model with actuators, or its :func:`aircraft_ss.active.active_plant`
         (whose sensors are then used unless ``sensors`` is given).
-    performance : mapping or sequence of str, optional
-        Performance outputs by name, each with its weight (default
-        :data:`DEFAULT_PERFORMANCE`); a sequence takes the default weight of
-        each entry (1 for a plain plant output). Names: ``"seat"``,
-        ``"head"`` (seat or head acceleration through the ISO 2631-1 ``Wk``
-        weighting, weight in s^2/m), ``"stroke"`` (every gear stroke, 1/m),
-        ``"tyre"`` (every tyre deflection, 1/m), ``"force"`` (every actuator
-        force, 1/N), or any output of the active plant (weight in 1/its unit).
+    weights : mapping or sequence of str, optional
+        The performance outputs: per named signal, the inverse of the size
+        that counts as one unit (:mod:`aircraft_ss.active.weights`, the
+        convention of every design); default :data:`DEFAULT_PERFORMANCE`. A
+        sequence of names takes the default weight of each (1 for a plain
+        output). Names: ``"seat"``, ``"head"`` (seat or head acceleration
+        through the ISO 2631-1 ``Wk`` weighting, s^2/m), ``"bounce"``
+        (s^2/m), ``"pitch"``, ``"roll"`` (s^2/rad), ``"stroke"`` (every gear
+        stroke, 1/m), ``"tyre"`` (every tyre deflection, 1/m), ``"force"``
+        (every actuator force, 1/N), or any output or actuator of the active
+        plant (1/its unit). Only the signals named are weighted.
     speed : float, optional
         Taxi speed (m/s), > 0; default 10.
     roughness_class : str or float, optional
@@ -174,6 +142,8 @@ def generalized_plant(model, performance=None, *, speed: float = 10.0,
     load : aircraft_ss.active.implementation.Load, optional
         A slowly varying force at each gear (extra disturbances ``"d_<u>"``),
         which makes the design keep the struts' static stiffness; default none.
+    **legacy
+        ``performance=``, the deprecated name of ``weights`` (same form).
 
     Returns
     -------
@@ -216,7 +186,7 @@ def generalized_plant(model, performance=None, *, speed: float = 10.0,
     density :math:`\sigma` reads :math:`y + (\sigma/\sqrt 2)\, n` with
     :math:`n` unit-intensity white noise. So the squared H2 norm of the closed
     loop ``w -> z`` is the sum of the variances of the weighted outputs: with
-    ``performance={"seat": 1}`` alone it is the square of the seat's
+    ``weights={"seat": 1}`` alone it is the square of the seat's
     ISO 2631-1 ``a_w`` (m/s^2) on that runway.
 
     The ``Wk`` filter is the eighth-order rational weighting of
@@ -236,8 +206,12 @@ def generalized_plant(model, performance=None, *, speed: float = 10.0,
     >>> generalized_plant(paper_model(), {"pilot_comfort": 1.0})
     Traceback (most recent call last):
     ...
-    ValueError: performance: unknown performance output 'pilot_comfort'; have seat, ...
+    ValueError: weights: unknown signal 'pilot_comfort' -- weight a role (seat, head, ...
     """
+    weights = legacy_keyword(legacy, "generalized_plant", "performance", "weights", weights)
+    if legacy:
+        raise TypeError(f"generalized_plant: unexpected keyword(s) {', '.join(legacy)}"
+                        f"{suggest(next(iter(legacy)), ['weights', 'speed', 'roughness_class'])}")
     if isinstance(model, ActivePlant):
         plant = model if sensors == "realistic" else active_plant(model.model, sensors)
     else:
@@ -252,7 +226,7 @@ def generalized_plant(model, performance=None, *, speed: float = 10.0,
                              ("rate_noise", rate_noise, "m/s/sqrt(Hz)"),
                              ("stroke_noise", stroke_noise, "m/sqrt(Hz)")):
         noise[arg.split("_")[0]] = positive(arg, value, unit)
-    terms = _performance_terms(plant, performance, occupant)
+    terms = _performance_terms(plant, weights, occupant)
 
     sysp = plant.system
     A, B, C, D = (np.asarray(M, dtype=float) for M in (sysp.A, sysp.B, sysp.C, sysp.D))

@@ -29,6 +29,8 @@ _EXPORTS = {
     'eigenvalue_spread': '.fastresponse',
     'SPREAD_MAX': '.fastresponse',
     'RIDE_BAND_HZ': '.grids',
+    'hz_grid': '.grids',
+    'omega_grid': '.grids',
     'frequency_grid': '.grids',
     'ClassicalMargins': '.loopatpoint',
     'loop_at_a_point': '.loopatpoint',

@@ -10,7 +10,7 @@ import numpy as np
 
 from .._checks import flag, frequencies
 from ..algorithms.fastresponse import modal_frequency_response
-from ..algorithms.grids import frequency_grid
+from ..algorithms.grids import omega_grid
 from ..algorithms.peaks import find_peaks
 from ..algorithms.signals import subsystem
 from ..excitation.inputs import runway_frequency_response, runway_system
@@ -24,7 +24,7 @@ __all__ = ['DEFAULT_OMEGA', 'Transmissibility', 'base_transmissibility', 'carrie
            'runway_to_head', 'seat_to_head']
 
 #: Default frequencies (rad/s): 1000 points log-spaced over 0.1-100 Hz.
-DEFAULT_OMEGA = frequency_grid()
+DEFAULT_OMEGA = omega_grid()
 
 
 def carried_bodies(model: Model, seat: str, head: str) -> tuple[str, ...]:

@@ -11,7 +11,7 @@ from scipy import integrate
 from .._checks import check_speed
 from .._limits import check_samples
 from ..algorithms.fastresponse import modal_frequency_response
-from ..algorithms.grids import frequency_grid
+from ..algorithms.grids import hz_grid
 from ..algorithms.signals import subsystem
 from ..analysis.freevibration import damped_modes
 from ..exceptions import ModelError
@@ -170,7 +170,7 @@ def _grid(model, band, speed, n_freq, modes=None) -> np.ndarray:
                               float(zeta.min()) if zeta.size else 1.0)
         n_freq = check_samples(n_freq, "frequency points (to resolve the wheelbase-delay ripple)",
                                f"speed = {speed:g} m/s", bytes_per_sample=16.0 * 8)
-    return frequency_grid(band[0], band[1], n_freq) / (2 * np.pi)
+    return hz_grid(band[0], band[1], n_freq)
 
 
 def _responses(model, f, speed, outputs) -> dict[str, np.ndarray]:

@@ -42,7 +42,7 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 
 from .._checks import flag
-from ..algorithms.grids import RIDE_BAND_HZ, frequency_grid
+from ..algorithms.grids import RIDE_BAND_HZ, omega_grid
 from ..analysis.freevibration import damped_modes
 from ..analysis.transmissibility import floor_to_head
 from ..comfort.iso2631 import comfort_label
@@ -56,7 +56,7 @@ ROUGHNESS_CLASSES = ("A", "B", "C", "D", "E", "F", "G", "H")
 
 #: Frequencies of the transmissibility (rad/s): 400 log-spaced points over
 #: 0.1-100 Hz, 133 a decade (the package's default grid has 1000).
-BODE_OMEGA = frequency_grid(0.1, 100.0, 400)
+BODE_OMEGA = omega_grid(0.1, 100.0, 400)
 
 #: Each slider spans its starting value divided and multiplied by this (log scale).
 SPAN = 4.0

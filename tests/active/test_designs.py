@@ -161,10 +161,10 @@ def test_symmetric_signals_miss_exactly_the_antisymmetric_modes(model, plant):
 
 
 def test_lqr_cost_equals_weighted_outputs(plant):
-    """X'QX + 2X'Nu + u'Ru = z'Wz + u'R_u u with z read from the plant outputs by name."""
-    weights = dict(seat=3.0, head=0.5, bounce=0.2, pitch=2.0, roll=1.5, stroke=1e5, tyre=10.0,
-                   force=1e-9)
-    cost = lqr_cost(plant, **weights)
+    """X'QX + 2X'Nu + u'Ru = sum (w z)^2 + sum (w u)^2 with z read from the plant outputs by name."""
+    weights = dict(seat=3.0, head=0.5, bounce=0.2, pitch=2.0, roll=1.5, stroke=1 / 0.03, tyre=10.0,
+                   force=1e-4, u_l=2e-4)
+    cost = lqr_cost(plant, weights=weights)
     rng = np.random.default_rng(0)
     s = plant.system
     for _ in range(3):
@@ -172,32 +172,39 @@ def test_lqr_cost_equals_weighted_outputs(plant):
         u = rng.normal(size=3) * 1e4
         w = np.r_[np.zeros(3), u]
         y = dict(zip(s.output_labels, s.C @ X + s.D @ w))
-        ref = (3.0 * y["y_s_ddot"] ** 2 + 0.5 * y["y_h_ddot"] ** 2 + 0.2 * y["y_f_ddot"] ** 2
-               + 2.0 * y["theta_ddot"] ** 2 + 1.5 * y["phi_ddot"] ** 2
-               + 1e5 * sum(y[f"stroke_{k}"] ** 2 for k in "nlr")
-               + 10.0 * sum(y[f"tyre_{k}"] ** 2 for k in "nlr") + 1e-9 * u @ u)
+        ref = ((3.0 * y["y_s_ddot"]) ** 2 + (0.5 * y["y_h_ddot"]) ** 2 + (0.2 * y["y_f_ddot"]) ** 2
+               + (2.0 * y["theta_ddot"]) ** 2 + (1.5 * y["phi_ddot"]) ** 2
+               + sum((y[f"stroke_{k}"] / 0.03) ** 2 for k in "nlr")
+               + sum((10.0 * y[f"tyre_{k}"]) ** 2 for k in "nlr")
+               + (1e-4 * u[0]) ** 2 + (2e-4 * u[1]) ** 2 + (1e-4 * u[2]) ** 2)
         J = X @ cost.Q @ X + 2 * X @ cost.N @ u + u @ cost.R @ u
         np.testing.assert_allclose(J, ref, rtol=1e-10)
     assert "y_s_ddot" in str(cost)
+    row = next(r for r in cost.table() if r["signal"] == "stroke_n")
+    assert row["unit"] == "1/m" and row["costs 1 at"] == pytest.approx(0.03)
 
 
 def test_lqr_cost_errors(plant):
-    with pytest.raises(ValueError, match=r"seat weight must be finite and >= 0 s\^4/m\^2"):
-        lqr_cost(plant, seat=-1.0)
-    with pytest.raises(ValueError, match="force weight"):
-        lqr_cost(plant, force=float("nan"))
-    with pytest.raises(ValueError, match="weights: unknown weight.*'comfort'"):
-        lqr_cost(plant, comfort=1.0)
-    with pytest.raises(ValueError, match="stroke weight must be a number"):
-        lqr_cost(plant, stroke="big")
-    # R from the accelerations alone is definite; without them force > 0 is needed
-    lqr_cost(plant, force=0.0)
+    with pytest.raises(ValueError, match=r"weights\['seat'\] must be finite and >= 0 s²/m"):
+        lqr_cost(plant, weights={"seat": -1.0, "force": 1e-4})
+    with pytest.raises(ValueError, match=r"weights\['force'\]"):
+        lqr_cost(plant, weights={"seat": 1.0, "force": float("nan")})
+    with pytest.raises(ValueError, match="weights: unknown signal 'comfort'"):
+        lqr_cost(plant, weights={"comfort": 1.0})
+    with pytest.raises(ValueError, match="weights: unknown signal 'sroke'; did you mean 'stroke'"):
+        lqr_cost(plant, weights={"sroke": 1.0})
+    with pytest.raises(ValueError, match=r"weights\['stroke'\] must be a number"):
+        lqr_cost(plant, weights={"stroke": "big"})
+    # R from the accelerations alone is definite; without them a force weight is needed
+    lqr_cost(plant, weights=dict(DEFAULT_WEIGHTS, force=0.0))
     with pytest.raises(ValueError, match="force: R .* not positive definite"):
-        lqr_cost(plant, force=0.0, bounce=0.0, pitch=0.0, roll=0.0)
-    with pytest.raises(ValueError, match="stroke weight"):
-        lqr_design(plant, stroke=-5.0)
-    with pytest.raises(ValueError, match="tyre weight"):
-        lqg_design(plant, tyre=-5.0)
+        lqr_cost(plant, weights={"stroke": 1e3})
+    with pytest.raises(ValueError, match=r"weights\['stroke'\]"):
+        lqr_design(plant, weights={"stroke": -5.0})
+    with pytest.raises(ValueError, match=r"weights\['tyre'\]"):
+        lqg_design(plant, weights={"tyre": -5.0})
+    with pytest.raises(ValueError, match="'roll' needs a signal of the fuselage roll"):
+        lqr_cost(paper_model("vertical"), weights={"roll": 1.0, "force": 1e-4})
 
 
 # -- designs -----------------------------------------------------------------

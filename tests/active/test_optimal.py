@@ -37,6 +37,5 @@ def test_lqr_gain_solves_the_riccati_equation_of_its_cost(plant):
 
 def test_only_a_force_weight_gives_the_zero_gain_on_a_stable_plant(plant):
     # J = integral(u' R u): u = 0 is optimal, and the passive aircraft is stable
-    d = lqr_design(plant, gain=None, **{"seat": 0.0, "head": 0.0, "stroke": 0.0, "tyre": 0.0,
-                                        "bounce": 0.0, "pitch": 0.0, "roll": 0.0, "force": 1e-8})
+    d = lqr_design(plant, gain=None, weights={"force": 1e-4})
     assert np.abs(np.asarray(d.controller.D)).max() == 0.0

@@ -157,9 +157,9 @@ def test_uniform_rise_compresses_nothing(P):
 def test_performance_by_name_and_errors(model):
     P = generalized_plant(model, ["head", "theta_ddot", "force"])
     assert P.performance == ("z_head", "z_theta_ddot", "z_u_n", "z_u_l", "z_u_r")
-    with pytest.raises(ValueError, match="unknown performance output 'pilot_comfort'.*seat"):
+    with pytest.raises(ValueError, match="unknown signal 'pilot_comfort'.*seat"):
         generalized_plant(model, {"pilot_comfort": 1.0})
-    with pytest.raises(ValueError, match=r"performance\['stroke'\].*> 0"):
+    with pytest.raises(ValueError, match=r"weights\['stroke'\].*>= 0"):
         generalized_plant(model, {"stroke": -1.0, "force": 1e-4})
     with pytest.raises(ValueError, match="pade_order"):
         generalized_plant(model, pade_order=0)
