@@ -13,6 +13,8 @@ from __future__ import annotations
 import math
 import re
 
+from .._checks import suggest
+
 __all__ = ["DIMENSIONS", "UnitError", "parse_quantity"]
 
 
@@ -104,8 +106,55 @@ _NUMBER = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(.*?)\s
 _FACTOR = re.compile(r"^([A-Za-z]+|1)(?:\^([-+]?\d+))?$")
 
 
-def _parse_unit(unit: str) -> tuple[float, tuple[int, ...]]:
-    """Return (factor to SI, dimension exponents) of a unit string."""
+#: Spelled-out names a hint maps to their symbol (only for the "did you mean" of an error).
+_SPELLED = {"kilogram": "kg", "kilograms": "kg", "gram": "g", "meter": "m", "metre": "m",
+            "meters": "m", "metres": "m", "millimeter": "mm", "millimetre": "mm", "second": "s",
+            "seconds": "s", "sec": "s", "newton": "N", "newtons": "N", "kilonewton": "kN",
+            "radian": "rad", "radians": "rad", "degree": "deg", "degrees": "deg", "hertz": "Hz",
+            "pascal": "Pa", "litre": "l", "liter": "l"}
+
+
+def _symbols(word: str) -> list[str] | None:
+    """``word`` as table symbols: itself in another case, spelled out, or run together (``"kgm"``)."""
+    lower = {k.lower(): k for k in _UNITS}
+    if word.lower() in _SPELLED:
+        return [_SPELLED[word.lower()]]
+    if word.lower() in lower and sum(k.lower() == word.lower() for k in _UNITS) == 1:
+        return [lower[word.lower()]]
+    best: list[list[str] | None] = [[]] + [None] * len(word)      # fewest pieces
+    for end in range(1, len(word) + 1):
+        for start in range(end):
+            piece = word[start:end]
+            if best[start] is not None and piece in _UNITS and piece != "1":
+                cand = best[start] + [piece]
+                if best[end] is None or len(cand) < len(best[end]):
+                    best[end] = cand
+    return best[-1]
+
+
+def _fix(unit: str, dimension: str) -> str | None:
+    """A unit of ``dimension`` the table reads, close to ``unit`` (``"kg m^2"`` -> ``"kg*m^2"``)."""
+    text = re.sub(r"\s*([*/^])\s*", r"\1", unit.strip())
+    text = re.sub(r"\s+", "*", text)
+    out = []
+    for tok in re.split(r"([*/])", text):
+        match = re.match(r"^([A-Za-z]+)(\^[-+]?\d+)?$", tok)
+        if match and match.group(1) not in _UNITS:
+            pieces = _symbols(match.group(1))
+            if pieces is None:
+                return None
+            tok = "*".join(pieces) + (match.group(2) or "")
+        out.append(tok)
+    fixed = "".join(out)
+    try:
+        dim = _parse_unit(fixed)[1]
+    except UnitError:
+        return None
+    return fixed if dim == DIMENSIONS[dimension] else None
+
+
+def _parse_unit(unit: str, dimension: str | None = None) -> tuple[float, tuple[int, ...]]:
+    """Return (factor to SI, dimension exponents) of a unit string; hints toward ``dimension``."""
     text = unit.replace(" ", "")
     if not text:
         raise UnitError("no unit given")
@@ -121,7 +170,14 @@ def _parse_unit(unit: str) -> tuple[float, tuple[int, ...]]:
             match = _FACTOR.match(token)
             if match is None or match.group(1) not in _UNITS:
                 known = ", ".join(sorted(_UNITS))
-                raise UnitError(f"unknown unit {token!r} in {unit!r} (known units: {known})")
+                tip = ""
+                if dimension is not None:
+                    fixed = _fix(unit, dimension)
+                    joined = " (symbols are joined by '*')" if fixed and fixed.count("*") > unit.count("*") else ""
+                    tip = (f"; did you mean {fixed!r}?{joined}" if fixed else
+                           f"; a {dimension} is written e.g. {_EXAMPLES[dimension]!r}"
+                           + suggest(match.group(1) if match else token, _UNITS).replace(";", ","))
+                raise UnitError(f"unknown unit {token!r} in {unit!r}{tip} (known units: {known})")
             scale, base = _UNITS[match.group(1)]
             power = sign * int(match.group(2) or 1)
             factor *= scale**power
@@ -160,6 +216,10 @@ def parse_quantity(text: str, dimension: str) -> float:
     100000.0
     >>> parse_quantity("4.066 N*s/mm", "damping")
     4066.0
+    >>> parse_quantity("12 kg m^2", "inertia")
+    Traceback (most recent call last):
+    ...
+    aircraft_ss.model.units.UnitError: unknown unit 'kgm^2' in 'kg m^2'; did you mean 'kg*m^2'? ...
     """
     if dimension not in DIMENSIONS:
         raise UnitError(f"unknown dimension {dimension!r}")
@@ -176,7 +236,7 @@ def parse_quantity(text: str, dimension: str) -> float:
     if not unit:
         raise UnitError(f"{text!r} has no unit: a {dimension} is written with its unit, "
                         f"such as '{number} {example}'")
-    factor, dim = _parse_unit(unit)
+    factor, dim = _parse_unit(unit, dimension)
     if dim != DIMENSIONS[dimension]:
         raise UnitError(
             f"unit {unit!r} is not a {dimension} (expected e.g. {_EXAMPLES[dimension]!r})"

@@ -1,4 +1,5 @@
 import math
+import re
 
 import pytest
 
@@ -58,3 +59,44 @@ def test_gear_law_dimensions():
     assert parse_quantity("50 mm/s", "velocity") == pytest.approx(0.05)
     with pytest.raises(UnitError, match="not a pressure"):
         parse_quantity("10 N/m", "pressure")
+
+
+@pytest.mark.parametrize("text, dim, fix", [
+    ("12 kg m^2", "inertia", "kg*m^2"),        # a space for the '*'
+    ("3 Ns/m", "damping", "N*s/m"),            # symbols run together
+    ("3 N s / m", "damping", "N*s/m"),
+    ("1 kgmm^2", "inertia", "kg*mm^2"),
+    ("2 Kg", "mass", "kg"),                    # the case of a symbol
+    ("5 newton/m", "stiffness", "N/m"),        # a spelled-out name
+])
+def test_unit_error_suggests_the_fix_and_the_fix_reads(text, dim, fix):
+    with pytest.raises(UnitError, match=rf"did you mean '{re.escape(fix)}'\?"):
+        parse_quantity(text, dim)
+    number = text.split()[0]
+    direct = parse_quantity(f"{number} {fix}", dim)       # the suggestion is what was meant
+    assert direct == pytest.approx(float(number) * {"kg*m^2": 1, "N*s/m": 1, "kg*mm^2": 1e-6, "kg": 1,
+                                                   "N/m": 1}[fix])
+
+
+def test_unit_error_suggests_only_a_fix_of_the_right_dimension():
+    # 'kgg' splits into kg*g, a mass squared: not offered; the dimension's example is
+    with pytest.raises(UnitError, match=r"'kgg'; a mass is written e.g. 'kg'") as err:
+        parse_quantity("4 kgg", "mass")
+    assert "kg*g" not in str(err.value)
+    # nothing close: no guess, the known units
+    with pytest.raises(UnitError, match=r"furlong.*known units") as err:
+        parse_quantity("1 N/furlong", "stiffness")
+    assert "did you mean" not in str(err.value)
+
+
+def test_a_description_with_a_spaced_unit_names_the_entry_and_the_fix():
+    from pathlib import Path
+
+    import aircraft_ss
+    from aircraft_ss.exceptions import ModelError
+    from aircraft_ss.model.reader import parse_description
+
+    text = (Path(aircraft_ss.__file__).parent / "data" / "paper.toml").read_text(encoding="utf-8")
+    assert '"100e9 kg*mm^2"' in text
+    with pytest.raises(ModelError, match=r"bodies\.theta\.inertia: .*did you mean 'kg\*mm\^2'\?"):
+        parse_description(text.replace('"100e9 kg*mm^2"', '"100e9 kg mm^2"', 1))
