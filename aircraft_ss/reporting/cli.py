@@ -127,6 +127,7 @@ def cmd_modes(args) -> int:
             "frequencies_hz": [r["frequency_hz"] for r in rows],
             "omega_rad_s": [r["omega_rad_s"] for r in rows],
             "dominant_dof": [r["dominant_dof"] for r in rows],
+            "mode_names": [r["name"] for r in rows] if all("name" in r for r in rows) else None,
             "paper_hz": None if reference is None else list(reference),
             "modes": rows,
         }
@@ -136,12 +137,18 @@ def cmd_modes(args) -> int:
     head = f"{'mode':>4} {'f (Hz)':>9}"
     if reference is not None:
         head += f" {'paper (Hz)':>10} {'diff (Hz)':>9}"
-    print(head + "  dominant DOF")
+    named = any("name" in r for r in rows)
+    width = max((len(r.get("name", "")) for r in rows), default=0)
+    print(head + (f"  {'mode name':<{width}}" if named else "") + "  dominant DOF (energy share)")
     for r in rows:
         line = f"{r['mode']:>4} {r['frequency_hz']:>9.3f}"
         if reference is not None:
             line += f" {r['paper_hz']:>10.2f} {r['difference_hz']:>+9.4f}"
-        print(line + f"  {r['dominant_dof']} ({r['dominant_label']}, {100 * r['energy_share']:.0f}% of energy)")
+        if named:
+            line += f"  {r.get('name', ''):<{width}}"
+        print(line + f"  {r['dominant_dof']} ({r['dominant_label']}, {100 * r['energy_share']:.0f}%)")
+    print("energy share: the dominant DOF's part of the mode's kinetic energy (DOF i has "
+          "Re(conj(v_i) (M v)_i) of v^H M v)")
     return 0
 
 
@@ -274,7 +281,7 @@ def _print_verdict(v, bc, named):
         (f"seat a_w ({v['weighting']})", f"{v['seat_a_w_m_s2']:.3g} m/s^2"),
         ("comfort (ISO 2631-1 Annex C)", v["comfort"]),
         ("head r.m.s. (unweighted)", f"{v['head_rms_unweighted_m_s2']:.3g} m/s^2"),
-        ("dominant mode", f"{dom.label} ({100 * dom.share:.0f}% of a_w^2)"),
+        ("dominant mode", f"{dom.label} ({100 * dom.share:.0f}% of a_w^2, see below)"),
         (f"|{v['weighting']}| >= 1 band", f"{v['band_hz'][0]:.2f}-{v['band_hz'][1]:.2f} Hz"),
         ("undamped modes in band", ", ".join(
             f"#{m}" for m in v["undamped_modes_in_band"]) or "none"),
@@ -289,6 +296,10 @@ def _print_verdict(v, bc, named):
           f"{v['speed_m_s']:g} m/s (one track, 0.5-80 Hz)")
     for k, val in rows:
         print(f"  {k:<30}{val}")
+    print(f"  note: {100 * dom.share:.0f}% of a_w^2 is the dominant mode's share of the "
+          f"{v['weighting']}-weighted mean square\n"
+          f"        of the seat acceleration (a_w^2 = {v['seat_a_w_m_s2'] ** 2:.3g} m^2/s^4); the "
+          "modes' shares sum to 100%,\n        and a share above 100% means other modes cancel part of it")
 
 
 def add_comfort_parser(subparsers):

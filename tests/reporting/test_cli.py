@@ -84,3 +84,44 @@ def test_report_progress_on_stderr_and_quiet(tmp_path, capsys, monkeypatch):
     assert "wrote the reproduction report" in captured.out and "[1/2]" not in captured.out
     assert main(["report", "--out", str(tmp_path / "b"), "--quiet"]) == 0
     assert capsys.readouterr().err == ""
+
+
+def test_mode_names_are_the_ones_python_gives(capsys):
+    """The CLI's mode table names the modes as model.modes() does (a flexible fuselage's bending)."""
+    from pathlib import Path
+
+    import aircraft_ss
+    from aircraft_ss import load_model
+
+    path = str(Path(aircraft_ss.__file__).parent / "data" / "flexible.toml")
+    rows = load_model(path).modes().table()
+    assert any(r["name"].startswith("fuselage bending") for r in rows)
+    assert main(["modes", "--model", path]) == 0
+    lines = {int(l.split()[0]): l for l in capsys.readouterr().out.splitlines() if l.split()[:1]
+             and l.split()[0].isdigit()}
+    assert sorted(lines) == [r["mode"] for r in rows]
+    for r in rows:
+        assert f"  {r['name']}  " in lines[r["mode"]], (r, lines[r["mode"]])
+    assert main(["modes", "--model", path, "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["mode_names"] == [r["name"] for r in rows]
+    # a model without mode names keeps the table without the column
+    assert main(["modes", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["mode_names"] is None
+
+
+def test_comfort_explains_its_percentage(capsys):
+    """The share printed is the dominant mode's share of a_w^2 from the Python API, and it says so."""
+    import re
+
+    from aircraft_ss import paper_model
+    from aircraft_ss.comfort.verdict import comfort_verdict
+
+    assert main(["comfort"]) == 0
+    out = capsys.readouterr().out
+    v, bc = comfort_verdict(paper_model(), "C", 10.0, "Wk")
+    pct = f"{100 * bc.dominant.share:.0f}% of a_w^2"
+    assert f"({pct}, see below)" in out
+    assert f"note: {pct} is the dominant mode's share of the Wk-weighted mean square" in out
+    a2 = float(re.search(r"a_w\^2 = ([0-9.e+-]+) m\^2/s\^4", out).group(1))
+    assert a2 == pytest.approx(v["seat_a_w_m_s2"] ** 2, rel=5e-3)
+    assert "sum to 100%" in out
