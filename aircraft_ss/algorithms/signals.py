@@ -50,6 +50,7 @@ from collections.abc import Sequence
 import control
 import numpy as np
 
+from .._checks import suggest
 from .._deprecation import renamed
 
 __all__ = ["subsystem", "connect_by_name", "series_by_name", "close_loop_by_name"]
@@ -73,7 +74,8 @@ def _indices(names, available, argument: str, sysname: str) -> list[int]:
     unknown = [n for n in names if n not in available]
     if unknown:
         raise ValueError(f"{argument}: {sysname!r} has no signal(s) "
-                         f"{', '.join(map(repr, unknown))}; available: {', '.join(available)}")
+                         f"{', '.join(map(repr, unknown))}{suggest(unknown[0], available)}; "
+                         f"available: {', '.join(available)}")
     return [available.index(n) for n in names]
 
 

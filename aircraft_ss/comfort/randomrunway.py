@@ -8,7 +8,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy import integrate
 
-from .._checks import check_speed
+from .._checks import check_speed, suggest
 from .._limits import check_samples
 from ..algorithms.fastresponse import modal_frequency_response
 from ..algorithms.grids import hz_grid
@@ -128,7 +128,8 @@ def _outputs(model, outputs) -> tuple[str, ...]:
     known = model.to_statespace().output_labels
     for o in outputs:
         if o not in known:
-            raise ValueError(f"outputs: unknown output {o!r}; the plant has {', '.join(known)}")
+            raise ValueError(f"outputs: unknown output {o!r}{suggest(o, known)}; the plant has "
+                             f"{', '.join(known)}")
     if len(set(outputs)) != len(outputs):
         raise ValueError(f"outputs must not repeat a name, got {outputs!r}")
     return outputs

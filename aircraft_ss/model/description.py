@@ -10,6 +10,7 @@ from typing import Any
 
 import numpy as np
 
+from .._checks import suggest
 from ..exceptions import ModelError
 from .units import UnitError, parse_quantity
 
@@ -345,7 +346,8 @@ class Description:
         if name in symbols:
             return symbols[name]
         raise ModelError(
-            f"{self.source}: unknown parameter {name!r}; known are the paths "
+            f"{self.source}: unknown parameter {name!r}"
+            f"{suggest(name, list(symbols) + list(self.parameters))}; known are the paths "
             f"{', '.join(self.parameters)} and the symbols {', '.join(symbols)}"
         )
 

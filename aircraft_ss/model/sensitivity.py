@@ -27,7 +27,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from .._checks import flag
+from .._checks import flag, suggest
 from ..exceptions import ModelError
 from ..results import Result
 
@@ -353,7 +353,8 @@ def parameter_derivatives(desc: Description, names=None):
     names = list(desc.parameters) if names is None else list(names)
     for name in names:
         if name not in desc.parameters:
-            raise ModelError(f"{desc.source}: unknown parameter path {name!r}")
+            raise ModelError(f"{desc.source}: unknown parameter path {name!r}"
+                             f"{suggest(name, desc.parameters)}")
     if desc.beams:
         return _beam_derivatives(desc, names)
     a = assemble(desc)

@@ -96,3 +96,11 @@ def test_package_interconnections_raise_no_warning():
     for d in designs:
         assert d.closed_loop.state_labels[:22] == model.to_statespace().state_labels
         assert d.closed_loop.input_labels == list(model.ground_inputs)
+
+
+def test_an_unknown_signal_gets_the_closest_known_ones():
+    from aircraft_ss import paper_model
+    from aircraft_ss.algorithms.signals import subsystem
+
+    with pytest.raises(ValueError, match=r"no signal\(s\) 'y_s_dd'; did you mean 'y_s_ddot'"):
+        subsystem(paper_model().to_statespace(), ["y_s_dd"], ["r_n"])

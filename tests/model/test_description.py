@@ -19,7 +19,7 @@ def test_a_shared_symbol_names_every_value_that_carries_it(desc):
     assert desc.resolve(paths[0]) == (paths[0],)
     for symbol, names in desc.symbols.items():
         assert all(desc.parameters[n].symbol == symbol for n in names)
-    with pytest.raises(ModelError, match="unknown parameter 'l_q'; known are the paths .* and the symbols"):
+    with pytest.raises(ModelError, match="unknown parameter 'l_q'.*; known are the paths .* and the symbols"):
         desc.resolve("l_q")
 
 
@@ -74,3 +74,15 @@ def test_parameter_matrix_rows_are_the_values_in_path_order(desc):
     assert P.shape == (3, len(desc.parameters))
     np.testing.assert_array_equal(P[0], [p.value for p in desc.parameters.values()])
     assert (P == P[:1]).all()
+
+
+def test_an_unknown_symbol_or_path_gets_the_closest_known_ones():
+    from aircraft_ss import paper_model
+    from aircraft_ss.exceptions import ModelError
+
+    model = paper_model()
+    with pytest.raises(ModelError, match=r"unknown parameter 'k_fz'; did you mean 'k_fs'\?"):
+        model.with_values(k_fz=1.0)
+    path = model.description.resolve("k_fs")[0]
+    with pytest.raises(ModelError, match=rf"did you mean '{path}'"):
+        model.with_values(**{path[:-1] + "x": 1.0})
