@@ -10,7 +10,7 @@ import control
 import numpy as np
 from scipy import integrate
 
-from .._checks import non_negative, number, time_grid, uniform_grid
+from .._checks import non_negative, number, suggest, time_grid, uniform_grid
 from ..results import Result
 from .weightings import _HEALTH_K, _canonical_name, _check_signal, _gain, running_rms, weighted_response
 
@@ -417,16 +417,48 @@ def _advice(crest, mtvv_ratio, vdv_ratio):
     return tuple(out)
 
 
-def evaluate(t, a, weighting="Wk", exposure=None, settle=0.0):
+def _record(t, a):
+    """``(t, a)`` of a record given as arrays or as a time response and an output name."""
+    if not (hasattr(t, "time") and hasattr(t, "output_labels")):
+        if a is None:
+            raise TypeError("evaluate: give the times t and the acceleration a (m/s^2), or a time "
+                            "response and the name of its output")
+        return t, a
+    labels = list(t.output_labels)
+    y = np.asarray(t.y)
+    if y.ndim == 3:
+        if y.shape[1] != 1:
+            raise ValueError(f"a: the response has {y.shape[1]} traces; evaluate one "
+                             f"(response.y[i, k, :] with its time)")
+        y = y[:, 0, :]
+    y = y.reshape(len(labels), -1)
+    if a is None:
+        if len(labels) != 1:
+            raise ValueError(f"a: the response has {len(labels)} outputs; name the one to "
+                             f"evaluate ({', '.join(labels)})")
+        return t.time, y[0]
+    if not isinstance(a, str):
+        raise TypeError(f"a: with a time response, give the name of an output, got "
+                        f"{type(a).__name__}")
+    if a not in labels:
+        raise ValueError(f"a: the response has no output {a!r}{suggest(a, labels)}; it has "
+                         f"{', '.join(labels)}")
+    return t.time, y[labels.index(a)]
+
+
+def evaluate(t, a=None, weighting="Wk", exposure=None, settle=0.0):
     r"""Evaluate an acceleration record after ISO 2631-1.
 
     Parameters
     ----------
-    t : array_like
+    t : array_like or control.TimeResponseData
         Uniformly spaced, increasing sample times (s), spanning at least
-        the 1 s running-r.m.s. window.
-    a : array_like
-        Unweighted acceleration (m/s^2) at the times ``t``.
+        the 1 s running-r.m.s. window; or a time response (a taxi run,
+        ``control.forced_response``) whose output ``a`` names the record.
+    a : array_like or str
+        Unweighted acceleration (m/s^2) at the times ``t``; with a time
+        response, the name of its output (``"y_s_ddot"``), which may be
+        left out for a response of one output.
     weighting : {"Wk", "Wd"}, optional
         ``"Wk"`` (vertical, default) or ``"Wd"`` (horizontal).
     exposure : float, optional
@@ -495,7 +527,18 @@ def evaluate(t, a, weighting="Wk", exposure=None, settle=0.0):
     0.367 1.414 a little uncomfortable
     >>> r.health, r.advice
     ('below', ())
+
+    A time response and the name of its output:
+
+    >>> import aircraft_ss as ass
+    >>> from aircraft_ss.excitation import profiles
+    >>> model = ass.paper_model()
+    >>> run = ass.taxi(model, profiles.iso8608("C", 120.0, seed=1), speed=10.0,
+    ...                t=np.arange(0.0, 10.0, 2e-3))
+    >>> evaluate(run, "y_s_ddot").a_w == evaluate(run.time, run.outputs["y_s_ddot"]).a_w
+    True
     """
+    t, a = _record(t, a)
     name = _canonical_name(weighting, "weighting")
     t, _ = time_grid("t", t, minimum_duration=1.0)
     a = _check_signal(a, t.size)

@@ -21,6 +21,7 @@ _EXPORTS = {
     'free_motions': '.conditioning',
     'FREE_BODY_TOL': '.conditioning',
     'eigenvalue_resolution': '.conditioning',
+    'state_space_resolution': '.conditioning',
     'Model': '.core',
     'Parameter': '.description',
     'Body': '.description',

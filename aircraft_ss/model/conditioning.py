@@ -14,7 +14,7 @@ from ..exceptions import ModelError
 if TYPE_CHECKING:
     from .core import Model
 
-__all__ = ['free_motions', 'FREE_BODY_TOL', 'eigenvalue_resolution']
+__all__ = ['free_motions', 'FREE_BODY_TOL', 'eigenvalue_resolution', 'state_space_resolution']
 
 
 #: Relative tolerance of the rigid-body test: a motion counts as free when the
@@ -247,11 +247,61 @@ def _check_not_free(model: Model) -> None:
             f"{w2[0]:.3g} rad^2/s^2): check the smallest mass and the softest and stiffest links"
             + _short_element(model))
     if error > RESOLUTION_WARNING:
-        warnings.warn(f"{source}: the stiffness-to-mass ratios span {w2[-1] / w2[0]:.1e}: "
-                      f"Model.modes() resolves every natural frequency to about "
-                      f"{modal / 2:.1e} (relative), but results from the state-space matrices "
-                      f"(poles, time and frequency responses) have the slowest resolved only to about "
-                      f"{error / 2:.1e}", RuntimeWarning, stacklevel=3)
+        # the bound is a worst case; a graded model (a stiff beam on soft gears) is resolved far
+        # better: warn on the slowest frequency the state-space matrix gives, measured
+        measured = state_space_resolution(model.M, model.K)
+        if measured > RESOLUTION_WARNING / 2:
+            warnings.warn(f"{source}: the stiffness-to-mass ratios span {w2[-1] / w2[0]:.1e}: "
+                          f"Model.modes() resolves every natural frequency to about "
+                          f"{modal / 2:.1e} (relative), but results from the state-space matrices "
+                          f"(poles, time and frequency responses) have the slowest resolved only to "
+                          f"about {measured:.1e} (measured; bound {error / 2:.1e})", RuntimeWarning,
+                          stacklevel=3)
+
+
+def state_space_resolution(M: np.ndarray, K: np.ndarray) -> float:
+    """Measured relative error of the slowest natural frequency from the first-order matrix.
+
+    The eigenvalues of ``A = [[0, I], [-M^-1 K, 0]]`` (what python-control's
+    ``poles()`` computes, LAPACK ``geev`` with balancing) against the slowest
+    frequency of the inverse pencil ``(M, K)``, resolved to ``n eps sqrt(span)``
+    (:func:`eigenvalue_resolution` with ``inverse=True``).
+
+    Parameters
+    ----------
+    M, K : ndarray, shape (n, n)
+        Mass (kg, kg*m^2) and stiffness (N/m, N*m/rad) matrices, symmetric
+        positive definite.
+
+    Returns
+    -------
+    float
+        ``|omega_A - omega_1| / omega_1`` (-), ``omega_1`` the slowest
+        natural frequency (rad/s); ``inf`` if it cannot be computed.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> M, K = np.eye(2), np.array([[1.0 + 1e12, -1e12], [-1e12, 1e12]])   # coupled, stiff
+    >>> bool(state_space_resolution(M, K) > 1e-6)
+    True
+    >>> bool(state_space_resolution(np.eye(2), np.diag([1.0, 1e12])) < 1e-14)   # uncoupled
+    True
+    """
+    import scipy.linalg
+
+    M, K = np.asarray(M, dtype=float), np.asarray(K, dtype=float)
+    n = M.shape[0]
+    try:
+        slow = scipy.linalg.eigh(M, K, eigvals_only=True, subset_by_index=[n - 1, n - 1])[0]
+        A = np.block([[np.zeros((n, n)), np.eye(n)], [-np.linalg.solve(M, K), np.zeros((n, n))]])
+        w_A = float(np.abs(np.linalg.eigvals(A)).min())
+    except (np.linalg.LinAlgError, ValueError):
+        return float("inf")
+    if not (np.isfinite(slow) and slow > 0):
+        return float("inf")
+    w1 = 1.0 / math.sqrt(slow)
+    return abs(w_A - w1) / w1
 
 
 #: Relative rounding bound on the slowest omega^2 above which a model is refused

@@ -471,3 +471,25 @@ def test_evaluate_health_uses_k_factor():
     assert r.a_w == pytest.approx(0.35, rel=1e-3)
     assert r.health_k == 1.0 and r.health == "below"
     assert evaluate(t, a).health is None
+
+
+def test_evaluate_takes_a_time_response_and_an_output_name():
+    """evaluate(resp, "y_s_ddot") is evaluate(t, a) on that output's row, from any plant."""
+    from aircraft_ss import paper_model
+
+    sub = paper_model().to_statespace()[["y_s_ddot", "y_h_ddot"], ["r_n"]]
+    t = np.arange(0.0, 8.0, 1e-3)
+    u = 0.01 * np.sin(2 * np.pi * 3.0 * t)
+    resp = control.forced_response(sub, t, u)
+    by_name = evaluate(resp, "y_h_ddot", settle=2.0)
+    by_array = evaluate(t, np.asarray(resp.outputs)[1], settle=2.0)
+    assert by_name.a_w == by_array.a_w and by_name.mtvv == by_array.mtvv
+    with pytest.raises(ValueError, match=r"no output 'y_h_dd'; did you mean 'y_h_ddot'"):
+        evaluate(resp, "y_h_dd")
+    with pytest.raises(ValueError, match="2 outputs; name the one"):
+        evaluate(resp)
+    # a response of one output needs no name; a single-channel SISO squeeze changes nothing
+    one = control.forced_response(sub[["y_s_ddot"], :], t, u)
+    assert evaluate(one, settle=2.0).a_w == evaluate(t, np.asarray(one.outputs), settle=2.0).a_w
+    with pytest.raises(TypeError, match="give the times t and the acceleration a"):
+        evaluate(t)

@@ -13,6 +13,7 @@ from aircraft_ss.model.conditioning import (
     RESOLUTION_WARNING,
     eigenvalue_resolution,
     free_motions,
+    state_space_resolution,
 )
 from aircraft_ss.model.reader import parse_description
 
@@ -77,19 +78,44 @@ def test_eigenvalue_resolution_closed_form():
 
 def test_a_model_with_too_wide_a_frequency_range_warns_then_is_refused():
     eps = np.finfo(float).eps
-    # slowest omega^2 = k_soft / m_heavy, fastest about k_stiff / m_light; two bodies
-    def model(ratio):
-        return _chain({"heavy": 1000, "light": 1}, [("heavy", "ground:r", 1.0), ("light", "ground:r", 1e-3 * ratio)])
+    # two equal masses, a soft spring to the ground and a stiff one between them: the slow mode
+    # (both together, omega^2 ~ 1/2) is coupled to the stiff one, and the first-order matrix's
+    # eigensolver really loses it to about n eps span (checked by state_space_resolution)
+    def model(span):
+        return _chain({"a": 1, "b": 1}, [("a", "ground:r", 1.0), ("b", "a", span / 4)])
 
     ok = 0.1 * RESOLUTION_WARNING / (2 * eps)
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         Model(model(ok))
-    with pytest.warns(RuntimeWarning, match="resolved only to about"):
-        Model(model(10 * RESOLUTION_WARNING / (2 * eps)))
+    with pytest.warns(RuntimeWarning, match=r"resolved only to about .* \(measured; bound"):
+        Model(model(1e14))
     # Model.modes() solves the slow modes from the inverse pencil: resolved to n eps sqrt(span),
     # so a model is refused only where even that bound passes RESOLUTION_ERROR
     with pytest.warns(RuntimeWarning, match="resolved only to about"):
         Model(model(10 * RESOLUTION_ERROR / (2 * eps)))
-    with pytest.raises(ModelError, match="span too wide a range.*bodies.light.mass"):
+    with pytest.raises(ModelError, match="span too wide a range.*bodies.a.mass"):
         Model(model((10 * RESOLUTION_ERROR / (2 * eps)) ** 2))
+
+
+def test_a_graded_model_past_the_bound_but_resolved_gives_no_warning():
+    """A heavy body on a soft spring, a light one on a stiff one: the bound says 1e-4, the
+    eigensolver (balanced) resolves the slow mode to rounding, so there is nothing to warn of."""
+    eps = np.finfo(float).eps
+    span = 1e4 * RESOLUTION_WARNING / (2 * eps)
+    desc = _chain({"heavy": 1000, "light": 1}, [("heavy", "ground:r", 1.0), ("light", "ground:r", 1e-3 * span)])
+    assert eigenvalue_resolution(np.array([[1e-3, span * 1e-3]]))[0] > 100 * RESOLUTION_WARNING
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        m = Model(desc)
+    assert state_space_resolution(m.M, m.K) < 1e-3 * RESOLUTION_WARNING
+    # the two methods agree: the poles of the state space and the modes of the inverse pencil
+    poles = np.sort(np.abs(m.to_statespace(damping=False).poles()))[0]
+    assert poles == pytest.approx(m.modes().omega[0], rel=1e-9)
+    # the shipped flexible fuselage made 1e4 stiffer: the same, and no warning
+    from aircraft_ss.model.shipped import flexible_description, flexible_model
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        stiff = flexible_model(occupants=["pilot"], EI_f=1e4 * flexible_description().value("EI_f"))
+    assert state_space_resolution(stiff.M, stiff.K) < 1e-9
