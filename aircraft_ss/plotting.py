@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-import warnings
 from collections.abc import Sequence
 
 import numpy as np
@@ -414,13 +413,16 @@ def channel_grid(response, outputs=None, inputs=None, *, units=None, fig=None,
         Unit of each output per unit input, by output name (shown on the axes).
     fig : matplotlib.figure.Figure, optional
     max_channels : int, optional
-        Above this many panels a ``UserWarning`` says to choose channels or
-        use :func:`singular_value_plot` (default :data:`MAX_CHANNELS`).
+        Most panels drawn (default :data:`MAX_CHANNELS`). More channels than
+        that (the whole plant, say) are summarised instead by their singular
+        values (:func:`singular_value_plot`, the largest bounding every
+        channel's gain) in one axes, with a note naming how to draw chosen
+        channels: never a grid too large to read or draw.
 
     Returns
     -------
     control.ControlPlot
-        ``axes`` shape (outputs, inputs).
+        ``axes`` shape (outputs, inputs); (1, 1) for the summary.
     """
     import matplotlib.pyplot as plt
 
@@ -431,12 +433,23 @@ def channel_grid(response, outputs=None, inputs=None, *, units=None, fig=None,
         bad = [n for n in name if n not in have]
         if bad:
             raise ValueError(f"channel_grid: unknown {what} {bad[0]!r}; have {', '.join(have)}")
-    if len(outs) * len(ins) > max_channels:
-        warnings.warn(f"channel_grid: {len(outs) * len(ins)} channels ({len(outs)} outputs x "
-                      f"{len(ins)} inputs) make an unreadable figure; choose outputs= and "
-                      "inputs=, or draw singular_value_plot(response)", UserWarning, stacklevel=2)
     H = np.asarray(response.complex).reshape(response.noutputs, response.ninputs, -1)
     f = np.asarray(response.omega) / (2 * np.pi)
+    if len(outs) * len(ins) > max_channels:
+        import control
+
+        oi = [list(response.output_labels).index(o) for o in outs]
+        ii = [list(response.input_labels).index(u) for u in ins]
+        sub = control.FrequencyResponseData(H[np.ix_(oi, ii)], response.omega, outputs=outs,
+                                            inputs=ins)
+        units_given = sorted({(units or {}).get(o, "SI units") for o in outs})
+        cplt = singular_value_plot(sub, unit=" or ".join(units_given) if units else "mixed SI units",
+                                   ax=fig.add_subplot() if fig is not None else None,
+                                   title=f"{len(outs) * len(ins)} channels ({len(outs)} outputs x "
+                                         f"{len(ins)} inputs), too many to draw one by one: their "
+                                         f"singular values\n(σ1 bounds every channel's gain; name "
+                                         f"outputs= and inputs= to draw up to {max_channels} channels)")
+        return cplt
     if fig is None:
         fig = plt.figure(figsize=(2.6 * len(ins) + 1, 1.9 * len(outs) + 1), layout="constrained")
     axes = np.atleast_2d(fig.subplots(len(outs), len(ins), sharex=True, squeeze=False))

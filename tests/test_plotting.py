@@ -5,6 +5,7 @@ checks (tests/_figure_checks.py).
 """
 
 import inspect
+import time
 import warnings
 
 import matplotlib
@@ -226,12 +227,21 @@ def test_frequency_grid_is_the_default_everywhere():
 def test_mimo_summary_and_channel_warning(model):
     sys = model.to_statespace()
     fr = aircraft_ss.modal_frequency_response(sys, omega_grid(0.5, 20.0, 60))
-    with warnings.catch_warnings():
-        warnings.simplefilter("error")          # the warning comes before any drawing
-        with pytest.raises(UserWarning, match="unreadable"):
-            channel_grid(fr)
-    assert plt.get_fignums() == []
     assert fr.noutputs * fr.ninputs > MAX_CHANNELS
+    # the whole plant: no grid of hundreds of panels, and no warning, but the singular values
+    # in one axes, the largest bounding every channel, and a note saying how to get channels
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        t0 = time.perf_counter()
+        whole = channel_grid(fr)
+        elapsed = time.perf_counter() - t0
+    assert whole.axes.shape == (1, 1) and len(whole.figure.axes) == 1
+    assert elapsed < 5.0, elapsed                       # a 270-panel grid took tens of seconds
+    title = whole.axes[0, 0].get_title()
+    assert f"{fr.noutputs * fr.ninputs} channels" in title and "outputs= and inputs=" in title
+    top = np.asarray(whole.lines[0, 0][0].get_ydata())
+    assert np.all(top >= np.abs(np.asarray(fr.complex)).max(axis=(0, 1)) * (1 - 1e-12))
+    plt.close("all")
     grid = channel_grid(fr, outputs=["y_s_ddot", "y_h_ddot"], inputs=["r_n"],
                         units={"y_s_ddot": "(m/s²)/m", "y_h_ddot": "(m/s²)/m"})
     assert grid.axes.shape == (2, 1)

@@ -1,6 +1,7 @@
 """The README's Python examples run as written."""
 
 import re
+import warnings
 from pathlib import Path
 
 import matplotlib
@@ -20,7 +21,9 @@ def test_readme_example_runs(index, capsys):
 
     plt.close("all")
     namespace = {}
-    with matplotlib.rc_context({"figure.max_open_warning": 0}):
+    # quiet by default: every example runs with any warning an error (deprecated names included)
+    with matplotlib.rc_context({"figure.max_open_warning": 0}), warnings.catch_warnings():
+        warnings.simplefilter("error")
         # one namespace for all blocks up to this one: later blocks use earlier names
         for block in BLOCKS[: index + 1]:
             exec(compile(block, f"README.md python block {index}", "exec"), namespace)

@@ -11,12 +11,14 @@ from aircraft_ss.exceptions import ModelError
 from aircraft_ss.model import Model
 from aircraft_ss.model.shipped import (
     flexible_description,
+    flexible_model,
     load_model,
     paper_description,
     paper_model,
     paper_results,
     rigid_counterpart,
 )
+from aircraft_ss.model.variants import VARIANTS
 
 
 def test_paper_model_is_the_shipped_file_loaded_as_any_other(tmp_path):
@@ -96,8 +98,26 @@ def test_the_beam_model_converges_to_its_rigid_counterpart_as_ei_grows():
     for scale in (1.0, 300.0):
         ei = {p: scale * desc.parameters[p].value for b in desc.beams for p in set(b.EI)}
         with warnings.catch_warnings():
-            warnings.simplefilter("ignore", RuntimeWarning)       # stiff beam: a resolution warning
+            warnings.simplefilter("error")       # a stiff beam is resolved (measured): no warning
             m = Model(desc.with_values(ei))
         w = np.sqrt(scipy.linalg.eigh(m.K, m.M, eigvals_only=True))[:rigid.n]
         errors.append(np.max(np.abs(w / w_rigid - 1)))
     assert errors[1] < 1e-3 < errors[0]
+
+
+@pytest.mark.parametrize("variant", VARIANTS)
+def test_the_shipped_models_are_quiet(variant):
+    """No warning from the shipped files, in every variant, nor from their first uses (cheap ones)."""
+    from aircraft_ss.comfort import random_runway_rms
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        for model in (paper_model(variant), flexible_model(variant)):
+            model.modes()
+            poles = model.to_statespace().poles()
+            assert np.all(poles.real < 0)
+            if variant == "full":              # a runway needs the gears and the pitch DOF
+                assert random_runway_rms(model, "C", 10.0, n_freq=256).a_w > 0
+        # and notebook 09's studies of a stiffer beam (up to 1e4 times)
+        for scale in (64.0, 1e4):
+            flexible_model(variant, EI_f=scale * flexible_description().value("EI_f")).modes()
