@@ -154,6 +154,8 @@ def generalized_plant(model, weights=None, *, speed: float = 10.0,
         dimensionless) and ``y`` (the sensors, named as the plant outputs, SI);
         states: the plant's, the runway filter's ``"runway"`` (m), the Pade
         states ``"r_delay0_<i>"``, the weighting filters' ``"<key>_wk<i>"``.
+        ``parameters["performance"]`` holds each ``z``'s weight and
+        ``parameters["iso_weighting"]`` whether it passes ISO 2631-1 ``Wk``.
 
     Raises
     ------
@@ -320,7 +322,9 @@ def generalized_plant(model, weights=None, *, speed: float = 10.0,
                         states=list(sysp.state_labels) + fstates + qstates,
                         inputs=w_names + list(plant.controls),
                         outputs=z_names + list(plant.sensors), name=name)
-    params = {"performance": {t[0]: t[2] for t in terms}, "speed": speed, "roughness": gd0,
+    params = {"performance": {t[0]: t[2] for t in terms},
+              "iso_weighting": {t[0]: "Wk (ISO 2631-1)" if t[3] else "none" for t in terms},
+              "speed": speed, "roughness": gd0,
               "pade_order": int(pade_order), "acc_noise": noise["acc"],
               "rate_noise": noise["rate"], "stroke_noise": noise["stroke"],
               "shaping_pole": a, "runway_intensity": q}

@@ -123,3 +123,10 @@ def test_new_form_gives_no_warning(plant, model):
         warnings.simplefilter("error")
         lqr_design(plant, weights=DEFAULT_WEIGHTS)
         generalized_plant(model, DEFAULT_PERFORMANCE)
+
+
+def test_the_generalized_plant_states_which_signals_are_iso_weighted(model):
+    P = generalized_plant(model, {"seat": 1.0, "y_s_ddot": 0.5, "force": 1e-4})
+    iso = P.parameters["iso_weighting"]
+    assert iso["z_seat"].startswith("Wk") and iso["z_y_s_ddot"] == "none" and iso["z_u_n"] == "none"
+    assert P.parameters["performance"]["z_y_s_ddot"] == 0.5
