@@ -209,12 +209,12 @@ def weight_terms(plant, weights, *, defaults: Mapping[str, float], occupant: str
         else:
             signals = [single[key]] if single[key] in outputs else []
         if not signals:
-            if strict:
+            if strict and not (isinstance(value, (int, float)) and value == 0):
                 what = (f"an occupant, which the {model.variant!r} variant does not have"
                         if key in ("seat", "head") and not model.topology.occupants
                         else f"a signal of {ROLES[key]}, which the {model.variant!r} variant "
                              f"does not have")
-                raise ValueError(f"{argument}: {key!r} needs {what}")
+                raise ValueError(f"{argument}: {key!r} needs {what}; leave it out (or give it 0)")
             continue
         for sig in signals:
             add(key, sig, value, "Wk" if key in iso_roles else "")

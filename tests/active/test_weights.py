@@ -112,8 +112,11 @@ def test_a_signal_name_overrides_its_role_and_zero_leaves_it_out(plant):
 def test_defaults_leave_out_what_the_model_lacks_but_a_named_role_is_refused():
     vert = active_plant(paper_model("vertical"))
     assert "phi_ddot" not in lqr_cost(vert).outputs
-    with pytest.raises(ValueError, match="'roll' needs a signal"):
+    with pytest.raises(ValueError, match="'roll' needs a signal.*leave it out"):
         weight_terms(vert, {"roll": 1.0}, defaults={})
+    # the defaults, tweaked, with the missing role at 0: accepted
+    cost = lqr_cost(vert, weights=dict(DEFAULT_WEIGHTS, pitch=0.0, roll=0.0, seat=5.0))
+    assert "phi_ddot" not in cost.outputs and "theta_ddot" not in cost.outputs
     with pytest.raises(ValueError, match="'seat' needs an occupant"):
         weight_terms(active_plant(paper_model("aircraft")), {"seat": 1.0}, defaults={})
 
