@@ -5,6 +5,7 @@ checks (tests/_figure_checks.py).
 """
 
 import inspect
+import time
 import warnings
 
 import matplotlib
@@ -21,7 +22,7 @@ from _package import control_result_instances, public_modules
 
 import aircraft_ss
 from aircraft_ss import paper_model
-from aircraft_ss.algorithms.grids import frequency_grid
+from aircraft_ss.algorithms.grids import omega_grid
 from aircraft_ss.analysis.freevibration import damped_modes, free_vibration_study
 from aircraft_ss.analysis.polezero import ZERO_LIMIT, channel_zeros, pole_zero_map
 from aircraft_ss.plotting import MAX_CHANNELS, bode, channel_grid, display_scale, phase_branches, singular_value_plot
@@ -197,7 +198,7 @@ def test_active_bode_units_phases_and_styles(model):
 def test_bode_of_a_known_oscillator():
     wn, zeta = 2 * np.pi * 3.0, 0.1
     osc = control.tf([wn ** 2], [1, 2 * zeta * wn, wn ** 2])
-    w = frequency_grid(0.1, 30.0, 300)
+    w = omega_grid(0.1, 30.0, 300)
     H = np.asarray(control.frequency_response(osc, w).complex).ravel()
     cplt = bode([(w / (2 * np.pi), H, "oscillator"), (w / (2 * np.pi), -H, "inverted")],
                 magnitude_label="|x / x_0| (-)")
@@ -214,24 +215,33 @@ def test_bode_of_a_known_oscillator():
 def test_frequency_grid_is_the_default_everywhere():
     from aircraft_ss.analysis.transmissibility import DEFAULT_OMEGA
 
-    np.testing.assert_array_equal(DEFAULT_OMEGA, frequency_grid())
-    f = frequency_grid() / (2 * np.pi)
+    np.testing.assert_array_equal(DEFAULT_OMEGA, omega_grid())
+    f = omega_grid() / (2 * np.pi)
     assert f[0] == pytest.approx(0.1) and f[-1] == pytest.approx(100.0) and f.size == 1000
     with pytest.raises(ValueError, match="f_min < f_max"):
-        frequency_grid(10.0, 1.0)
+        omega_grid(10.0, 1.0)
     with pytest.raises(ValueError, match="integer >= 2"):
-        frequency_grid(1.0, 10.0, 1)
+        omega_grid(1.0, 10.0, 1)
 
 
 def test_mimo_summary_and_channel_warning(model):
     sys = model.to_statespace()
-    fr = aircraft_ss.modal_frequency_response(sys, frequency_grid(0.5, 20.0, 60))
-    with warnings.catch_warnings():
-        warnings.simplefilter("error")          # the warning comes before any drawing
-        with pytest.raises(UserWarning, match="unreadable"):
-            channel_grid(fr)
-    assert plt.get_fignums() == []
+    fr = aircraft_ss.modal_frequency_response(sys, omega_grid(0.5, 20.0, 60))
     assert fr.noutputs * fr.ninputs > MAX_CHANNELS
+    # the whole plant: no grid of hundreds of panels, and no warning, but the singular values
+    # in one axes, the largest bounding every channel, and a note saying how to get channels
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        t0 = time.perf_counter()
+        whole = channel_grid(fr)
+        elapsed = time.perf_counter() - t0
+    assert whole.axes.shape == (1, 1) and len(whole.figure.axes) == 1
+    assert elapsed < 5.0, elapsed                       # a 270-panel grid took tens of seconds
+    title = whole.axes[0, 0].get_title()
+    assert f"{fr.noutputs * fr.ninputs} channels" in title and "outputs= and inputs=" in title
+    top = np.asarray(whole.lines[0, 0][0].get_ydata())
+    assert np.all(top >= np.abs(np.asarray(fr.complex)).max(axis=(0, 1)) * (1 - 1e-12))
+    plt.close("all")
     grid = channel_grid(fr, outputs=["y_s_ddot", "y_h_ddot"], inputs=["r_n"],
                         units={"y_s_ddot": "(m/s²)/m", "y_h_ddot": "(m/s²)/m"})
     assert grid.axes.shape == (2, 1)

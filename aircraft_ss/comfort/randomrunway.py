@@ -8,10 +8,10 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy import integrate
 
-from .._checks import check_speed
+from .._checks import check_speed, suggest
 from .._limits import check_samples
 from ..algorithms.fastresponse import modal_frequency_response
-from ..algorithms.grids import frequency_grid
+from ..algorithms.grids import hz_grid
 from ..algorithms.signals import subsystem
 from ..analysis.freevibration import damped_modes
 from ..exceptions import ModelError
@@ -128,7 +128,8 @@ def _outputs(model, outputs) -> tuple[str, ...]:
     known = model.to_statespace().output_labels
     for o in outputs:
         if o not in known:
-            raise ValueError(f"outputs: unknown output {o!r}; the plant has {', '.join(known)}")
+            raise ValueError(f"outputs: unknown output {o!r}{suggest(o, known)}; the plant has "
+                             f"{', '.join(known)}")
     if len(set(outputs)) != len(outputs):
         raise ValueError(f"outputs must not repeat a name, got {outputs!r}")
     return outputs
@@ -170,7 +171,7 @@ def _grid(model, band, speed, n_freq, modes=None) -> np.ndarray:
                               float(zeta.min()) if zeta.size else 1.0)
         n_freq = check_samples(n_freq, "frequency points (to resolve the wheelbase-delay ripple)",
                                f"speed = {speed:g} m/s", bytes_per_sample=16.0 * 8)
-    return frequency_grid(band[0], band[1], n_freq) / (2 * np.pi)
+    return hz_grid(band[0], band[1], n_freq)
 
 
 def _responses(model, f, speed, outputs) -> dict[str, np.ndarray]:
