@@ -132,6 +132,11 @@ class RunResponse:
     a_w, mtvv : dict
         ISO 2631-1 ``a_w`` and MTVV (m/s^2) at each occupant's seat (NaN for
         a run under 1 s).
+    gear_limits : tuple of str
+        Where a nonlinear run left the gear model (a strut on its bottoming
+        stop, a tyre beyond its ``max_deflection``, a load factor beyond the
+        plant's limit: :attr:`aircraft_ss.nonlinear.GroundRun.exceedances`),
+        in words; empty within it and for the linear plant.
     """
 
     kind: str
@@ -145,6 +150,7 @@ class RunResponse:
     exceedances: tuple
     a_w: dict
     mtvv: dict
+    gear_limits: tuple = ()
 
 
 def _bins_max(s, a, edges):
@@ -163,7 +169,7 @@ def _exceedances(s, a, limit):
                  for i, j in zip(edges[::2], edges[1::2]))
 
 
-def _summary(kind, speed, label, t, s, pilot, cg, seats, edges, limit):
+def _summary(kind, speed, label, t, s, pilot, cg, seats, edges, limit, gear_limits=()):
     from ..comfort.iso2631 import evaluate
 
     a_w, mtvv = {}, {}
@@ -179,7 +185,7 @@ def _summary(kind, speed, label, t, s, pilot, cg, seats, edges, limit):
             a_w[name], mtvv[name] = math.nan, math.nan
     return RunResponse(kind, float(speed), label, float(t[-1] - t[0]), float(np.abs(pilot).max()),
                        float(np.abs(cg).max()), _bins_max(s, pilot, edges), _bins_max(s, cg, edges),
-                       _exceedances(s, pilot, limit), a_w, mtvv)
+                       _exceedances(s, pilot, limit), a_w, mtvv, tuple(gear_limits))
 
 
 # ---------------------------------------------------------------------------
@@ -266,7 +272,8 @@ def _nonlinear_taxi(plant, profile, speed, dt, x0, edges, limit, method):
     cg, seats = _nonlinear_accelerations(plant, run, R, RD)
     s = _lead(profile).distance[0] - x0 + speed * run.time
     return _summary("taxi", speed, f"taxi at {speed:g} m/s (nonlinear gear)", run.time, s,
-                    run.pilot_acceleration, cg, seats, edges, limit)
+                    run.pilot_acceleration, cg, seats, edges, limit,
+                    [e.describe() for e in run.exceedances])
 
 
 def _nonlinear_takeoff(plant, profile, vr, accel, dt, x0, edges, limit, method):
@@ -279,7 +286,8 @@ def _nonlinear_takeoff(plant, profile, vr, accel, dt, x0, edges, limit, method):
     cg, seats = _nonlinear_accelerations(plant, run, R, RD, lift=(V / vr) ** 2)
     s = _lead(profile).distance[0] - x0 + accel * run.time ** 2 / 2
     return _summary("take-off", vr, f"take-off 0 to {vr:g} m/s at {accel:g} m/s^2 (nonlinear gear, lift)",
-                    run.time, s, run.pilot_acceleration, cg, seats, edges, limit)
+                    run.time, s, run.pilot_acceleration, cg, seats, edges, limit,
+                    [e.describe() for e in run.exceedances])
 
 
 def _merge(runs):
@@ -296,7 +304,8 @@ def _merge(runs):
             else math.nan for o in first.mtvv}
     return RunResponse(first.kind, first.speed, first.label + f" ({len(runs)} pieces)", float(T.sum()),
                        max(r.pilot_peak for r in runs), max(r.cg_peak for r in runs), pb, cb,
-                       tuple(e for r in runs for e in r.exceedances), a_w, mtvv)
+                       tuple(e for r in runs for e in r.exceedances), a_w, mtvv,
+                       tuple(e for r in runs for e in r.gear_limits))
 
 
 @dataclass(frozen=True, eq=False)
@@ -329,6 +338,22 @@ class RunwayResponse(Result):
     model_name: str
     notes: tuple = ()
 
+    def verdicts(self) -> list[str]:
+        """``OUT OF MODEL`` and the runs that left the gear model (nonlinear plant), or nothing.
+
+        Returns
+        -------
+        list of str
+        """
+        bad = [r for r in self.runs if r.gear_limits]
+        if not bad:
+            return []
+        return ([f"OUT OF MODEL: {len(bad)} of {len(self.runs)} runs exceeded a gear limit; "
+                 "their loads are not those of a real gear"]
+                + [f"  {r.label}: {r.gear_limits[0]}" + (f" (and {len(r.gear_limits) - 1} more)"
+                                                         if len(r.gear_limits) > 1 else "")
+                   for r in bad])
+
     @property
     def taxi_runs(self) -> tuple:
         """The constant-speed runs."""
@@ -346,8 +371,9 @@ class RunwayResponse(Result):
         -------
         list of dict
             ``run``, ``speed_m_s``, ``pilot_peak_g``, ``cg_peak_g``,
-            ``within_limit``, ``exceedances``, ``first_exceedance_m`` and
-            ``a_w_<occupant>``, ``mtvv_<occupant>`` (m/s^2).
+            ``within_limit``, ``exceedances``, ``first_exceedance_m``,
+            ``gear_limits`` (gear limits exceeded) and ``a_w_<occupant>``,
+            ``mtvv_<occupant>`` (m/s^2).
         """
         from ..model.gearlaws import G
 
@@ -356,7 +382,8 @@ class RunwayResponse(Result):
             row = {"run": r.label, "speed_m_s": r.speed, "pilot_peak_g": r.pilot_peak / G,
                    "cg_peak_g": r.cg_peak / G, "within_limit": r.pilot_peak <= self.limit,
                    "exceedances": len(r.exceedances),
-                   "first_exceedance_m": r.exceedances[0][0] if r.exceedances else None}
+                   "first_exceedance_m": r.exceedances[0][0] if r.exceedances else None,
+                   "gear_limits": len(r.gear_limits)}
             for o in self.occupants:
                 row[f"a_w_{o}"] = r.a_w[o]
                 row[f"mtvv_{o}"] = r.mtvv[o]
@@ -426,6 +453,7 @@ class RunwayResponse(Result):
                 line += f"{r.a_w[o]:>14.3f}{r.mtvv[o]:>8.3f}"
             rows.append(line)
         rows += [f"note: {n}" for n in self.notes]
+        rows += self.verdicts()
         return "\n".join(rows)
 
 

@@ -53,6 +53,19 @@ def test_nonlinear_runs_are_the_nonlinear_taxi_runs(model, bump):
     assert r.runs[0].a_w["pilot"] == pytest.approx(ref.comfort.a_w, rel=1e-9)
 
 
+def test_nonlinear_runs_that_leave_the_gear_model_say_so(model):
+    """A 3 m bump bottoms the struts: the run carries the taxi run's gear exceedances and a verdict."""
+    wild = runway.one_minus_cosine(3.0, 5.0, 20.0, total_length=60.0, spacing=0.025)
+    r = runway_response(wild, model, speeds=[20.0], nonlinear=True)
+    ref = nonlinear.taxi_run(nonlinear.GroundPlant(model), wild, 20.0)
+    assert r.runs[0].gear_limits == tuple(e.describe() for e in ref.exceedances) != ()
+    assert r.verdicts()[0].startswith("OUT OF MODEL: 1 of 1 runs") and "OUT OF MODEL" in r.text()
+    assert r.table()[0]["gear_limits"] == len(ref.exceedances)
+    calm = runway.one_minus_cosine(0.002, 6.0, 20.0, total_length=80.0, spacing=0.025)
+    assert runway_response(calm, model, speeds=[20.0], nonlinear=True).verdicts() == []
+    assert runway_response(wild, model, speeds=[20.0]).verdicts() == []     # the linear plant has no gear limits
+
+
 def test_linear_and_nonlinear_agree_on_a_small_bump(model):
     small = runway.one_minus_cosine(0.002, 6.0, 20.0, total_length=80.0, spacing=0.025)
     lin = runway_response(small, model, speeds=[20.0]).runs[0]
