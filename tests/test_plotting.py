@@ -519,7 +519,7 @@ def test_every_report_figure_passes_the_checks(tmp_path, monkeypatch, model):
 
     monkeypatch.setattr(report._Writer, "figure", keep)
     lines = []
-    report.write_report(tmp_path / "r", progress=lines.append)
+    report.write_report(tmp_path / "r", progress=lines.append, workers=1)   # the figures in this process
     assert len(lines) == len(report.SECTIONS)
     assert {"poles.png", "transmissibility.png", "active_bode.png", "fig9_mode_shapes.png",
             "comfort_iso2631.png", "runway_to_head_poles.png"} <= set(drawn)

@@ -26,7 +26,11 @@ A signal is named by its role or by its own name:
 - ``"force"`` (N): every actuator force;
 - any plant output or actuator by its name (``"stroke_n"``, ``"u_l"``,
   ``"theta_ddot"``), in the inverse of its own unit; a name overrides the
-  role that includes it (``{"stroke": 20, "stroke_n": 40}``).
+  role that includes it (``{"stroke": 20, "stroke_n": 40}``). A role name
+  always means the role, also in a model whose own names include it (a seat
+  DOF named ``"seat"``: ``"seat"`` is its acceleration, the role, not the
+  displacement output of that name), so that the default weights mean the
+  same on every model.
 
 A weight is finite and ``>= 0``; 0 leaves the signal out. :func:`weight_terms`
 resolves the names of one model.
@@ -193,7 +197,7 @@ def weight_terms(plant, weights, *, defaults: Mapping[str, float], occupant: str
     for key, value in weights.items():
         if not isinstance(key, str):
             raise ValueError(f"{argument}: names must be strings, got {key!r}")
-        if key in outputs or key in controls:
+        if key not in ROLES and (key in outputs or key in controls):
             by_name.add(key)
             add(key, key, value)
             continue

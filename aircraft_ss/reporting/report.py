@@ -669,6 +669,9 @@ class _Collector(_Writer):
         self.subject, self.dt, self.band = subject, dt, band
         self.collected: list[tuple[str, bytes]] = []
 
+    def _check_name(self, name: str) -> None:
+        """Nothing here: the parent checks each name as it writes the file."""
+
     def _write(self, name: str, data: bytes) -> None:
         self.collected.append((name, data))
 

@@ -133,3 +133,17 @@ def test_the_generalized_plant_states_which_signals_are_iso_weighted(model):
     iso = P.parameters["iso_weighting"]
     assert iso["z_seat"].startswith("Wk") and iso["z_y_s_ddot"] == "none" and iso["z_u_n"] == "none"
     assert P.parameters["performance"]["z_y_s_ddot"] == 0.5
+
+
+def test_a_role_name_means_the_role_on_a_model_whose_dofs_carry_that_name():
+    """The renamed paper model calls its DOFs 'seat', 'bounce', 'pitch', 'roll': the roles still win."""
+    from pathlib import Path
+
+    from aircraft_ss.active import active_plant, lqr_cost
+    from aircraft_ss.model.shipped import load_model, paper_model
+
+    renamed = load_model(Path(__file__).resolve().parents[2] / "docs" / "examples" / "renamed.toml")
+    assert {"seat", "bounce", "pitch", "roll"} <= set(active_plant(renamed).system.output_labels)
+    ours, paper = (lqr_cost(active_plant(m)).table() for m in (renamed, paper_model()))
+    assert [(r["weight"], r["unit"]) for r in ours] == [(r["weight"], r["unit"]) for r in paper]
+    assert all(r["signal"].endswith("_ddot") for r in ours[:4])

@@ -179,9 +179,21 @@ def test_stiff_but_valid_models_are_not_free(values):
     assert np.isfinite(f).all() and f[0] > 0.5
 
 
-def test_a_stiff_neck_warns_about_the_resolution_of_the_slowest_mode():
-    with pytest.warns(RuntimeWarning, match="resolved only to about"):
-        paper_model(k_uh=1e15)
+def test_a_stiff_neck_is_measured_resolved_and_does_not_warn():
+    """k_uh = 1e15 spans 1e14 in stiffness: the worst-case bound says 1e-6, but the state-space
+    eigenvalues resolve the slowest mode to rounding (measured), so nothing warns."""
+    import warnings
+
+    from aircraft_ss.model.conditioning import eigenvalue_resolution, state_space_resolution
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        stiff = paper_model(k_uh=1e15)
+    assert state_space_resolution(stiff.M, stiff.K) < 1e-12
+    w2 = np.sort(stiff.modes().omega ** 2)[None, :]
+    assert eigenvalue_resolution(w2)[0] > 1e-6          # the bound alone would have warned
+    # the slowest mode is that of an ordinary neck, as physics says (the neck is not in it)
+    assert stiff.modes().frequencies_hz[0] == pytest.approx(paper_model().modes().frequencies_hz[0], rel=1e-3)
 
 
 def test_an_absurd_mass_is_a_named_error_not_a_free_body():
