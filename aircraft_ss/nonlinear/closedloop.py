@@ -247,6 +247,28 @@ def closed_loop_run(plant: GroundPlant, design, profile, speed, duration, dt=1e-
     return result
 
 
+#: Closed loops whose step matrices a plant keeps (the last ones used), so that runs of one design repeat
+#: none of the matrix exponentials (0.65 s of a 5 s LQG run).
+_LOOP_CACHE = 8
+
+
+def _loop_stepper(plant, method, dt, J, Jr, Jd, BN):
+    """The ETDRK4 (or waveform) stepper of a linearised closed loop, kept on the plant by its matrices."""
+    import hashlib
+
+    from ..algorithms.expint import ETDRK4, Waveform
+
+    digest = hashlib.sha256(b"".join(np.ascontiguousarray(a).tobytes() + str(a.shape).encode()
+                                     for a in (J, Jr, Jd, BN))).hexdigest()
+    cache = plant.__dict__.setdefault("_loop_steppers", {})
+    key = (method, float(dt), digest)
+    if key not in cache:
+        while len(cache) >= _LOOP_CACHE:
+            cache.pop(next(iter(cache)))
+        cache[key] = (Waveform if method == "waveform" else ETDRK4)(J, Jr, Jd, dt, BN)
+    return cache[key]
+
+
 def _closed_loop_run(plant, design, profile, speed, duration, dt, limits, method, engine) -> ClosedLoopRun:
     from ..active.designs import as_design
 
@@ -399,7 +421,7 @@ def _closed_loop_sampled(plant: GroundPlant, design, profile, V, T, dt, limits):
 
 def _closed_loop_etd(plant: GroundPlant, design, profile, V, T, dt, limits, method, engine="numpy"):
     """:func:`closed_loop_run` by ETDRK4 (or the waveform method) about the linearised closed loop."""
-    from ..algorithms.expint import ETDRK4, Waveform, jacobians
+    from ..algorithms.expint import jacobians
     from .integrators import etd_matrices, remainder_function
 
     model = plant.model
@@ -446,7 +468,7 @@ def _closed_loop_etd(plant: GroundPlant, design, profile, V, T, dt, limits, meth
         _, cmd = loop(Z, R[i], RD[k], dF, np.zeros(Z.shape[:-1] + (na,)))
         return np.concatenate([dF, np.clip(cmd, -Fmax, Fmax) - cmd], axis=-1)
 
-    stepper = (Waveform if method == "waveform" else ETDRK4)(Jcl, Jrcl, Jdcl, dt, BNcl)
+    stepper = _loop_stepper(plant, method, dt, Jcl, Jrcl, Jdcl, BNcl)
     if engine == "numba":
         Z = _compiled_loop(plant, loop, stepper, R, RD, mz, Fmax, dt)
     else:

@@ -129,3 +129,19 @@ def test_a_closed_loop_that_leaves_the_gear_model_says_so_or_raises_when_strict(
         closed_loop_run(plant, lqr, wild, 20.0, 1.0, strict=True)
     calm = runway.one_minus_cosine(0.01, 5.0, total_length=40.0)
     assert not closed_loop_run(plant, lqr, calm, 20.0, 1.0, strict=True).run.exceedances
+
+
+def test_a_second_run_of_a_design_reuses_its_step_matrices_and_gives_the_same_run(plant, lqr):
+    from aircraft_ss.nonlinear import closedloop
+
+    bump = runway.one_minus_cosine(0.02, 5.0, total_length=20.0)
+    first = closed_loop_run(plant, lqr, bump, 20.0, 0.3, method="etdrk4", engine="numpy")
+    kept = dict(plant.__dict__["_loop_steppers"])
+    again = closed_loop_run(plant, lqr, bump, 20.0, 0.3, method="etdrk4", engine="numpy")
+    assert plant.__dict__["_loop_steppers"] == kept                    # nothing rebuilt
+    np.testing.assert_array_equal(again.force, first.force)
+    # another lag is another closed loop: its own matrices
+    closed_loop_run(plant, lqr, bump, 20.0, 0.3, limits=ActuatorLimits(30e3, 0.02), method="etdrk4",
+                    engine="numpy")
+    assert len(plant.__dict__["_loop_steppers"]) == len(kept) + 1
+    assert len(plant.__dict__["_loop_steppers"]) <= closedloop._LOOP_CACHE
