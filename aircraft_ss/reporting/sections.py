@@ -227,7 +227,8 @@ def _nonlinear_active(plant) -> dict:
     if not designs:
         return {"caption": "No active design could be built on this model: " + "; ".join(failed) + ".",
                 "rows": []}
-    cmp = compare_nonlinear(plant, designs, rough, speed, duration, limits=limits, method="waveform")
+    cmp = compare_nonlinear(plant, designs, rough, speed, duration, limits=limits)   # the fastest installed
+    methods = sorted({r.run.method for r in cmp.runs})
     rows = ["| design | seat a_w nonlinear (m/s^2) | reduction | linear prediction (m/s^2) | reduction "
             "| peak force (kN) | saturated (share of time) |", "|---|---:|---:|---:|---:|---:|---:|"]
     for r in cmp.table():
@@ -242,7 +243,7 @@ def _nonlinear_active(plant) -> dict:
     caption = (f"Active gear on the nonlinear plant (`groundcontrol.compare_nonlinear`): ISO 8608 class C at "
                f"{speed:g} m/s, {duration:g} s, seed {seed}, actuators saturating at "
                f"{limits.force / 1e3:g} kN with a {limits.lag * 1e3:g} ms lag; the linear prediction is the "
-               "linear closed loop without limits; the waveform method at 1 ms. Seat `a_w` after 2 s "
+               f"linear closed loop without limits; integrated by {', '.join(methods)} at 1 ms. Seat `a_w` after 2 s "
                "settling" + (f" (not built on this model: {'; '.join(failed)})" if failed else "") + ":")
     return {"caption": caption, "rows": rows}
 
