@@ -11,8 +11,8 @@ H-infinity, a user controller) into that sampled-data design:
   (zero-order hold, ``control.c2d``); the result is an
   :class:`~aircraft_ss.active.ActiveDesign` with ``dt = 1/fs`` that
   :func:`~aircraft_ss.active.compare`,
-  :func:`~aircraft_ss.groundcontrol.compare_designs` and the nonlinear
-  :func:`~aircraft_ss.groundcontrol.closed_loop_run` accept;
+  :func:`~aircraft_ss.nonlinear.closedloop.compare_nonlinear` and the nonlinear
+  :func:`~aircraft_ss.nonlinear.closedloop.closed_loop_run` accept;
 - :func:`delay_line`: the delay of whole samples as a discrete system;
 - :func:`sampled_response`: a discrete closed loop's response to runway
   inputs given on any time grid (the inputs resampled at the sample times).

@@ -240,7 +240,7 @@ def _nonlinear_active(plant) -> dict:
         sat = f"{r['saturated']:.1%} (saturates)" if r["saturated"] > 0 else "0"
         rows.append(f"| {r['design']} | {r['a_w_nonlinear']:.3f} | {red_n:.0%} | {r['a_w_linear']:.3f} "
                     f"| {red_l:.0%} | {r['peak_force'] / 1e3:.1f} | {sat} |")
-    caption = (f"Active gear on the nonlinear plant (`groundcontrol.compare_nonlinear`): ISO 8608 class C at "
+    caption = (f"Active gear on the nonlinear plant (`aircraft_ss.nonlinear.compare_nonlinear`): ISO 8608 class C at "
                f"{speed:g} m/s, {duration:g} s, seed {seed}, actuators saturating at "
                f"{limits.force / 1e3:g} kN with a {limits.lag * 1e3:g} ms lag; the linear prediction is the "
                f"linear closed loop without limits; integrated by {', '.join(methods)} at 1 ms. Seat `a_w` after 2 s "
