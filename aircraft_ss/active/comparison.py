@@ -21,7 +21,8 @@ from .._limits import check_step, fastest_mode
 from ..algorithms.fastresponse import modal_forced_response
 from ..algorithms.signals import subsystem
 from ..comfort.iso2631 import evaluate as _comfort_evaluate
-from ..excitation.inputs import delayed_runway_response, ride_band_plant, runway_geometry
+from ..excitation.inputs import delayed_runway_response, runway_geometry
+from ..excitation.rideband import ride_band_plant
 from ..model.core import Model
 from ..model.statespace import output_groups
 from ..results import Result

@@ -30,10 +30,10 @@ from .._checks import flag, identifier, non_negative
 from ..algorithms.signals import close_loop_by_name as _feedback
 from ..exceptions import ModelError
 from ..results import Result
-from .plant import ActivePlant, active_plant, gear_mounts
+from .plant import ActivePlant, _higher_cuts, active_plant, design_plant, gear_mounts
 
 __all__ = ['closed_loop_design', 'ActiveDesign', 'UnstableDesignError', 'UnstableDesignWarning', 'passive_design',
-           'skyhook_design', 'as_design']
+           'skyhook_design', 'as_design', 'search_design_plants']
 
 
 
@@ -78,6 +78,13 @@ class ActiveDesign(Result):
         Kalman gain of an LQG design.
     parameters : dict
         The design's parameters (weights, noise levels, ...), SI.
+    reduction : aircraft_ss.algorithms.reduction.Residualised or None
+        The plant the controller was designed on, when it is not ``plant``:
+        ``plant.system`` with its modes above ``reduction.f_max`` (Hz)
+        residualised and the error that makes in the ride band
+        (:func:`aircraft_ss.active.plant.design_plant`; a beam fuselage's
+        element modes). ``closed_loop`` is always closed around the full
+        ``plant``. None: designed on ``plant`` itself.
     """
 
     name: str
@@ -88,6 +95,7 @@ class ActiveDesign(Result):
     gain: np.ndarray
     estimator_gain: np.ndarray | None = None
     parameters: dict = field(default_factory=dict)
+    reduction: object = None
 
     @property
     def dt(self):
@@ -181,7 +189,7 @@ class ActiveDesign(Result):
                                   argument=argument, allow_unstable=allow_unstable,
                                   estimator_gain=self.estimator_gain,
                                   parameters=dict(self.parameters, **(parameters or {})),
-                                  sysplant=self.measured_plant())
+                                  sysplant=self.measured_plant(), reduction=self.reduction)
 
     def feedback_form(self):
         """The plant and ``-K`` for python-control's ``control.feedback`` (negative feedback).
@@ -262,6 +270,8 @@ class ActiveDesign(Result):
                 f"  closed loop {self.closed_loop.nstates} states, "
                 f"{'stable' if self.stable else 'UNSTABLE'}; slowest pole "
                 f"{p[0].real:.3g}{p[0].imag:+.3g}j rad/s, least damping ratio {zeta.min():.3f}"
+                + (f"\n  designed on the plant with {self.reduction.text()}; closed around the "
+                   f"full plant" if self.reduction is not None else "")
                 + (f"\n  {params}" if params else ""))
 
 
@@ -307,11 +317,11 @@ def _check_names(plant: ActivePlant, controller, sysplant) -> None:
 
 
 def _finish(name, kind, plant, controller, gain, argument, allow_unstable,
-            estimator_gain=None, parameters=None, sysplant=None) -> ActiveDesign:
+            estimator_gain=None, parameters=None, sysplant=None, reduction=None) -> ActiveDesign:
     _check_names(plant, controller, sysplant)
     cl = _close_loop(plant, controller, sysplant)
     design = ActiveDesign(name, kind, plant, controller, cl, np.asarray(gain, dtype=float),
-                          estimator_gain, dict(parameters or {}))
+                          estimator_gain, dict(parameters or {}), reduction)
     p = design.poles()
     if not _stable(p, design.dt):
         if design.dt:
@@ -323,6 +333,9 @@ def _finish(name, kind, plant, controller, gain, argument, allow_unstable,
             where = "poles with Re >= 0: " + ", ".join(
                 f"{z.real:.4g}{z.imag:+.4g}j" for z in bad[:6]) + " rad/s"
         msg = f"{argument}: the closed loop of {kind} design {name!r} is unstable; {where}"
+        if reduction is not None:
+            msg += (f" (closed around the full plant; designed on the plant with "
+                    f"{reduction.text()})")
         if not allow_unstable:
             raise UnstableDesignError(msg)
         warnings.warn(msg, UnstableDesignWarning, stacklevel=3)
@@ -331,7 +344,7 @@ def _finish(name, kind, plant, controller, gain, argument, allow_unstable,
 
 def closed_loop_design(name: str, kind: str, plant, controller, gain, *, argument: str = "gain",
                        allow_unstable: bool = False, estimator_gain=None, parameters=None,
-                       sysplant=None) -> ActiveDesign:
+                       sysplant=None, reduction=None) -> ActiveDesign:
     """Close a controller around the active plant and check the loop.
 
     The step every design of this module ends with; designs built elsewhere
@@ -360,6 +373,10 @@ def closed_loop_design(name: str, kind: str, plant, controller, gain, *, argumen
         What the design was built from, kept on the design.
     sysplant : control.StateSpace, optional
         Another realisation of the plant to close the loop on.
+    reduction : aircraft_ss.algorithms.reduction.Residualised, optional
+        The residualisation of ``plant.system`` the controller was designed
+        on (:func:`aircraft_ss.active.plant.design_plant`), kept on the design
+        as ``reduction``; the loop is still closed around ``plant``.
 
     Returns
     -------
@@ -372,7 +389,7 @@ def closed_loop_design(name: str, kind: str, plant, controller, gain, *, argumen
     """
     allow_unstable = flag("allow_unstable", allow_unstable)
     return _finish(identifier("name", name), kind, plant, controller, gain, argument, allow_unstable,
-                   estimator_gain, parameters, sysplant)
+                   estimator_gain, parameters, sysplant, reduction)
 
 
 def as_design(design, model=None, *, name: str | None = None) -> ActiveDesign:
@@ -564,3 +581,78 @@ def _with_state_outputs(plant: ActivePlant) -> control.StateSpace:
                       states=s.state_labels, inputs=s.input_labels,
                       outputs=s.output_labels + [f"state_{x}" for x in s.state_labels],
                       name=s.name)
+
+
+def search_design_plants(plant, band, build, kind: str, name: str, allow_unstable: bool = False):
+    """A design on the first design plant whose loop is stable on the full plant.
+
+    Residualised modes are not in the design model, and a controller built
+    without them may destabilise them on the full plant (spillover: the
+    element modes of a beam fuselage have damping ratios of 1e-4 to 1e-2).
+    With ``band="auto"`` this tries the plant of :func:`design_plant`, then
+    keeps one more mode at a time, then the full plant, and returns the
+    first design whose closed loop around the full plant is stable.
+
+    Parameters
+    ----------
+    plant : ActivePlant
+        The full plant (the loop is closed around it).
+    band : "auto", float or None
+        As :func:`design_plant`; only ``"auto"`` searches.
+    build : callable
+        ``build(design_plant, reduction, allow_unstable) -> ActiveDesign``,
+        closing its loop around ``plant``.
+    kind, name : str
+        For the message.
+    allow_unstable : bool, optional
+        Return the first design built, with a warning, if none is stable.
+
+    Returns
+    -------
+    ActiveDesign
+        Its ``reduction`` is the plant it was designed on (None: the full
+        plant); ``parameters["design_tries"]`` how many design plants were
+        tried (for a searched design).
+
+    Raises
+    ------
+    UnstableDesignError
+        If no design plant gives a stable loop on the full plant (the message
+        lists each try and why it failed).
+
+    Examples
+    --------
+    >>> from aircraft_ss import paper_model
+    >>> p = active_plant(paper_model())
+    >>> d = search_design_plants(p, "auto", lambda dp, red, au: passive_design(dp), "passive", "p")
+    >>> d.reduction is None     # a rigid model: the plant as it is, no search
+    True
+    """
+    dp, red = design_plant(plant, band)
+    if red is None or not isinstance(band, str):
+        return build(dp, red, allow_unstable)
+    tries, first = [], None
+    for cut in [red.f_max] + _higher_cuts(plant, red):
+        if cut != red.f_max:
+            dp, red = design_plant(plant, cut) if cut is not None else (plant, None)
+        where = "the full plant" if red is None else f"the plant residualised above {red.f_max:.4g} Hz"
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", UnstableDesignWarning)
+                d = build(dp, red, True)
+        except (ValueError, np.linalg.LinAlgError) as exc:
+            tries.append(f"on {where}: {' '.join(str(exc).split())[:160]}")
+            continue
+        if d.stable:
+            d.parameters["design_tries"] = len(tries) + 1
+            return d
+        first = first or d
+        worst = d.poles()[np.argmax(d.poles().real)]
+        tries.append(f"on {where}: unstable on the full plant (pole {worst.real:.3g}{worst.imag:+.4g}j rad/s)")
+    msg = (f"{kind} design {name!r}: no design plant gives a closed loop stable on the full plant "
+           f"(the residualised modes are destabilised by the controller, or the Riccati equations on "
+           f"the full plant fail): " + "; ".join(tries))
+    if allow_unstable and first is not None:
+        warnings.warn(msg, UnstableDesignWarning, stacklevel=3)
+        return first
+    raise UnstableDesignError(msg)

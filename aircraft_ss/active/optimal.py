@@ -13,7 +13,7 @@ from ..algorithms import riccati as _solvers
 from ..excitation.profiles import ISO8608_BAND, ISO8608_N0
 from ..model.statespace import output_groups
 from ..results import Result
-from .designs import _as_plant, _finish, _with_state_outputs
+from .designs import _as_plant, _finish, _with_state_outputs, search_design_plants
 from .plant import ActivePlant, role_outputs, sensor_kind
 from .runs import roughness_level
 
@@ -284,7 +284,7 @@ def _lqr_gain(plant: ActivePlant, cost: LQRCost) -> np.ndarray:
 def lqg_design(model, *, gain=None, speed: float = 10.0, roughness_class: float | str = "C",
                acc_noise: float = 1e-3, rate_noise: float = 1e-4, stroke_noise: float = 1e-5,
                name: str = "lqg", allow_unstable: bool = False, occupant: str | None = None,
-               **weights: float) -> ActiveDesign:
+               band="auto", **weights: float) -> ActiveDesign:
     r"""LQG: the LQR of :func:`lqr_design` on a Kalman estimate from the sensors.
 
     Parameters
@@ -292,8 +292,9 @@ def lqg_design(model, *, gain=None, speed: float = 10.0, roughness_class: float 
     model : Model or ActivePlant
         With an :class:`ActivePlant` its ``sensors`` are used, else the
         realistic set.
-    gain : array_like, shape (n_act, 2n), optional
-        A user state-feedback gain instead of the LQR solution.
+    gain : array_like, shape (n_act, n_design), optional
+        A user state-feedback gain instead of the LQR solution, on the
+        states of the design plant (``2n`` for a plant used as it is).
     speed : float, optional
         Taxi speed (m/s) of the runway disturbance model, > 0. Default 10.
     roughness_class : str or float, optional
@@ -311,15 +312,27 @@ def lqg_design(model, *, gain=None, speed: float = 10.0, roughness_class: float 
         Warn instead of raising :class:`UnstableDesignError`.
     occupant : str, optional
         The occupant of the ``seat`` and ``head`` weights (see :func:`lqr_cost`).
+    band : "auto", float or None, optional
+        The plant the LQR gain and the Kalman filter are designed on
+        (:func:`aircraft_ss.active.plant.design_plant`): by default a plant
+        with modes above 80 Hz (a beam fuselage's element modes) has those
+        the ride band does not need residualised, with the error stated in
+        the design's ``reduction``; a rigid model is used as it is. A float
+        residualises the modes above it (Hz); None designs on the full plant.
+        The loop is always closed, and its stability checked, on the full plant.
     **weights : float
         LQR cost weights, see :func:`lqr_cost`.
 
     Returns
     -------
     ActiveDesign
-        Controller from the sensors to ``u_*`` with ``2n + n_ground`` states
-        ``"xhat_<state>"`` (the estimated plant states, then the estimated
-        runway heights ``"xhat_r_*"``); ``estimator_gain`` is the Kalman gain.
+        Controller from the sensors to ``u_*`` with ``n_design + n_ground``
+        states ``"xhat_<state>"`` (the estimated states of the design plant,
+        ``2n`` of them for a plant used as it is, then the estimated runway
+        heights ``"xhat_r_*"``); ``estimator_gain`` is the Kalman gain;
+        ``reduction`` the residualisation designed on, or None;
+        ``parameters`` then holds ``design_band_hz`` (the cut, Hz) and
+        ``design_error`` (the error on the ride outputs, -).
 
     Raises
     ------
@@ -383,43 +396,50 @@ def lqg_design(model, *, gain=None, speed: float = 10.0, roughness_class: float 
                              ("rate_noise", rate_noise, "m/s/sqrt(Hz)"),
                              ("stroke_noise", stroke_noise, "m/sqrt(Hz)")):
         noise[arg.split("_")[0]] = positive(arg, value, unit)
-    cost = lqr_cost(plant, occupant=occupant, **weights)
-    K = _lqr_gain(plant, cost) if gain is None else _check_gain(gain, plant)
-    cost_w = cost.weights
-    sysp = plant.system
-    nx, ng, nu = sysp.nstates, len(plant.disturbances), len(plant.controls)
-    ri = [sysp.input_labels.index(r) for r in plant.disturbances]
-    ui = [sysp.input_labels.index(u) for u in plant.controls]
-    yi = [sysp.output_labels.index(y) for y in plant.sensors]
-    A, B, C, D = sysp.A, sysp.B, sysp.C, sysp.D
-    a = 2 * np.pi * speed * ISO8608_BAND[0]
-    q = 2 * np.pi ** 2 * gd0 * ISO8608_N0 ** 2 * speed
-    Aa = np.block([[A, B[:, ri]], [np.zeros((ng, nx)), -a * np.eye(ng)]])
-    Ba = np.vstack([B[:, ui], np.zeros((ng, nu))])
-    G = np.vstack([np.zeros((nx, ng)), np.eye(ng)])
-    Ca = np.hstack([C[yi], D[yi][:, ri]])
-    Dyu = D[yi][:, ui]
-    floors = output_groups(plant.model)["floor"]
-    Rv = np.diag([noise[sensor_kind(y, floors)] ** 2 / 2 for y in plant.sensors])
-    given = ", ".join(f"{k}_noise={v:g}" for k, v in noise.items())
-    try:
-        L, _, _ = _solvers.lqe(Aa, G, Ca, q * np.eye(ng), Rv, "noise")
-    except ValueError as exc:
-        raise ValueError(f"the Kalman filter cannot be designed for {given} (sensor noise "
-                         f"intensities {np.diag(Rv).min():.3g} to {np.diag(Rv).max():.3g} against a "
-                         f"runway intensity {q:.3g}): {exc}; give noise "
-                         f"levels nearer the sensors' real ones") from None
-    if not np.isfinite(L).all() or np.linalg.eigvals(Aa - L @ Ca).real.max() >= 0:
-        raise ValueError(f"the Kalman filter is not solved accurately for {given}: the estimator "
-                         f"is not stable, as an exact one must be; give noise levels nearer the "
-                         f"sensors' real ones")
-    Ka = np.hstack([K, np.zeros((nu, ng))])
-    Ac = Aa - Ba @ Ka - L @ (Ca - Dyu @ Ka)
-    states = [f"xhat_{x}" for x in sysp.state_labels] + [f"xhat_{r}" for r in plant.disturbances]
-    ctrl = control.ss(Ac, L, -Ka, np.zeros((nu, len(yi))), inputs=list(plant.sensors),
-                      outputs=list(plant.controls), states=states, name=name)
-    params = dict(cost_w, speed=speed, roughness=gd0, acc_noise=noise["acc"],
-                  rate_noise=noise["rate"], stroke_noise=noise["stroke"],
-                  shaping_pole=a, runway_intensity=q, user_gain=gain is not None)
-    return _finish(name, "lqg", plant, ctrl, K, "gain", allow_unstable, estimator_gain=L,
-                   parameters=params)
+    full = plant
+
+    def build(plant, red, allow_unstable):
+        cost = lqr_cost(plant, occupant=occupant, **weights)
+        K = _lqr_gain(plant, cost) if gain is None else _check_gain(gain, plant)
+        cost_w = cost.weights
+        sysp = plant.system
+        nx, ng, nu = sysp.nstates, len(plant.disturbances), len(plant.controls)
+        ri = [sysp.input_labels.index(r) for r in plant.disturbances]
+        ui = [sysp.input_labels.index(u) for u in plant.controls]
+        yi = [sysp.output_labels.index(y) for y in plant.sensors]
+        A, B, C, D = sysp.A, sysp.B, sysp.C, sysp.D
+        a = 2 * np.pi * speed * ISO8608_BAND[0]
+        q = 2 * np.pi ** 2 * gd0 * ISO8608_N0 ** 2 * speed
+        Aa = np.block([[A, B[:, ri]], [np.zeros((ng, nx)), -a * np.eye(ng)]])
+        Ba = np.vstack([B[:, ui], np.zeros((ng, nu))])
+        G = np.vstack([np.zeros((nx, ng)), np.eye(ng)])
+        Ca = np.hstack([C[yi], D[yi][:, ri]])
+        Dyu = D[yi][:, ui]
+        floors = output_groups(plant.model)["floor"]
+        Rv = np.diag([noise[sensor_kind(y, floors)] ** 2 / 2 for y in plant.sensors])
+        given = ", ".join(f"{k}_noise={v:g}" for k, v in noise.items())
+        try:
+            L, _, _ = _solvers.lqe(Aa, G, Ca, q * np.eye(ng), Rv, "noise")
+        except ValueError as exc:
+            raise ValueError(f"the Kalman filter cannot be designed for {given} (sensor noise "
+                             f"intensities {np.diag(Rv).min():.3g} to {np.diag(Rv).max():.3g} against a "
+                             f"runway intensity {q:.3g}): {exc}; give noise "
+                             f"levels nearer the sensors' real ones") from None
+        if not np.isfinite(L).all() or np.linalg.eigvals(Aa - L @ Ca).real.max() >= 0:
+            raise ValueError(f"the Kalman filter is not solved accurately for {given}: the estimator "
+                             f"is not stable, as an exact one must be; give noise levels nearer the "
+                             f"sensors' real ones")
+        Ka = np.hstack([K, np.zeros((nu, ng))])
+        Ac = Aa - Ba @ Ka - L @ (Ca - Dyu @ Ka)
+        states = [f"xhat_{x}" for x in sysp.state_labels] + [f"xhat_{r}" for r in plant.disturbances]
+        ctrl = control.ss(Ac, L, -Ka, np.zeros((nu, len(yi))), inputs=list(plant.sensors),
+                          outputs=list(plant.controls), states=states, name=name)
+        params = dict(cost_w, speed=speed, roughness=gd0, acc_noise=noise["acc"],
+                      rate_noise=noise["rate"], stroke_noise=noise["stroke"],
+                      shaping_pole=a, runway_intensity=q, user_gain=gain is not None)
+        if red is not None:
+            params.update(design_band_hz=red.f_max, design_error=red.judged_error)
+        return _finish(name, "lqg", full, ctrl, K, "gain", allow_unstable, estimator_gain=L,
+                       parameters=params, reduction=red)
+
+    return search_design_plants(full, band, build, "lqg", name, allow_unstable)

@@ -10,6 +10,8 @@ as disturbances, and offers
   sensor set (:func:`realistic_sensors`: vertical fuselage acceleration at
   each gear attachment, gear strokes, seat-floor acceleration) and a per-mode
   controllability/observability table (:class:`ModalTable`);
+- :func:`design_plant`: the plant a controller is designed on (a beam
+  fuselage's element modes residualised, the error stated);
 - the sensor and role helpers the designs and the comparison share:
   :func:`sensor_kind` (the noise level a sensor takes), :func:`role_outputs`
   (seat, head and fuselage acceleration outputs) and :func:`gear_mounts`
@@ -46,6 +48,7 @@ __all__ = [
     "sensor_kind",
     "role_outputs",
     "gear_mounts",
+    "design_plant",
 ]
 
 
@@ -483,3 +486,94 @@ def sensor_kind(name: str, floors=()) -> str:
     return "stroke"
 
 
+
+
+def design_plant(plant, band="auto"):
+    r"""The plant a controller is designed on: the active plant with its modes above the ride band residualised.
+
+    The LQG, H2 and H-infinity designs solve Riccati equations on the plant;
+    a beam fuselage's element modes (kHz, measured by low-noise
+    accelerometers) spread the filter's eigenvalues over seven decades, and
+    the solutions on the full plant fail their accuracy checks. Those
+    designs are therefore built on the plant of this function and closed
+    around the full plant, where their stability is checked (see
+    :func:`design_plants` for what happens when it fails there).
+
+    Parameters
+    ----------
+    plant : Model or ActivePlant
+        The model with actuators, or its :func:`active_plant`.
+    band : "auto", float or None, optional
+        ``"auto"`` (default): for a plant with oscillatory modes above 80 Hz,
+        the lowest cut whose residualised plant is within
+        :data:`aircraft_ss.excitation.RIDE_TOLERANCE` of the full one on the
+        ride outputs over 0.1-80 Hz (ISO 2631-1:1997, clause 1), no step
+        limit (:func:`aircraft_ss.excitation.ride_band_plant`); a plant
+        without such modes (every rigid model) is used as it is. A float:
+        residualise the oscillatory modes above it (Hz), the error stated on
+        the same outputs and band. None: the full plant.
+
+    Returns
+    -------
+    plant : ActivePlant
+        The plant to design on: the same model, sensors, controls and
+        disturbances; its ``system`` residualised (modal states
+        ``"mode<k>..."``) or, when nothing was, the given plant itself.
+    reduction : aircraft_ss.algorithms.reduction.Residualised or None
+        The cut (``f_max``, Hz), the removed modes and the error (-) on
+        each output; None when the plant is used as it is.
+
+    Examples
+    --------
+    >>> from aircraft_ss import paper_model
+    >>> p = active_plant(paper_model())
+    >>> dp, red = design_plant(p)
+    >>> dp is p, red        # every mode of the paper model is below 80 Hz
+    (True, None)
+    """
+    from .._checks import positive
+    from .._limits import fastest_mode
+    from ..algorithms.reduction import modal_residualisation
+    from ..excitation.rideband import RIDE_BAND, ride_band_plant, ride_outputs
+
+    if not isinstance(plant, ActivePlant):
+        plant = active_plant(plant)
+    if band is None:
+        return plant, None
+    if isinstance(band, str):
+        system, red = ride_band_plant(plant.model, plant.system, None, band, argument="band")
+    else:
+        f = positive("band", band, "Hz")
+        if fastest_mode(plant.system.A) / (2 * np.pi) <= f:
+            return plant, None
+        red = modal_residualisation(plant.system, f, band=RIDE_BAND)
+        red = dataclasses.replace(red, judged=ride_outputs(plant.model, plant.system))
+        system = red.system
+    if red is None:
+        return plant, None
+    return dataclasses.replace(plant, system=system), red
+
+
+def _higher_cuts(plant: ActivePlant, reduction) -> list:
+    """The cuts to try after ``reduction`` when a design on it is unstable on the full plant.
+
+    Parameters
+    ----------
+    plant : ActivePlant
+        The full plant.
+    reduction : Residualised or None
+        The residualisation designed on first.
+
+    Returns
+    -------
+    list of float or None
+        Each oscillatory mode frequency (Hz) above ``reduction.f_max`` but the
+        highest (keeping one more mode each time), then None (the full plant);
+        empty for no reduction.
+    """
+    if reduction is None:
+        return []
+    lam = np.linalg.eigvals(np.asarray(plant.system.A, dtype=float))
+    f = np.unique(np.abs(lam.imag) / (2 * np.pi))
+    f = f[f > reduction.f_max]
+    return [float(x) for x in f[:-1]] + [None]

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
@@ -32,8 +33,8 @@ from ..excitation.inputs import pade_delay, runway_geometry
 from ..excitation.profiles import ISO8608_BAND, ISO8608_N0
 from ..model.statespace import output_groups
 from ..results import Result
-from .designs import closed_loop_design
-from .plant import ActivePlant, active_plant, sensor_kind
+from .designs import UnstableDesignError, closed_loop_design
+from .plant import ActivePlant, _higher_cuts, active_plant, design_plant, sensor_kind
 from .runs import roughness_level
 
 if TYPE_CHECKING:
@@ -122,7 +123,7 @@ def generalized_plant(model, performance=None, *, speed: float = 10.0,
                       rate_noise: float = 1e-4, stroke_noise: float = 1e-5,
                       name: str = "P", occupant: str | None = None, actuator=None,
                       rolloff=None, delay: float = 0.0, delay_order: int = 2,
-                      load=None) -> GeneralizedPlant:
+                      load=None, band="auto") -> GeneralizedPlant:
     r"""The generalized plant of the active gear: runway and sensor noise to weighted outputs.
 
     Parameters
@@ -174,6 +175,16 @@ def generalized_plant(model, performance=None, *, speed: float = 10.0,
     load : aircraft_ss.active.implementation.Load, optional
         A slowly varying force at each gear (extra disturbances ``"d_<u>"``),
         which makes the design keep the struts' static stiffness; default none.
+    band : "auto", float or None, optional
+        The plant the generalized plant is built on
+        (:func:`aircraft_ss.active.plant.design_plant`): by default a plant
+        with modes above 80 Hz (a beam fuselage's element modes) has those
+        the ride band does not need residualised, the cut and the error
+        stated in ``parameters`` (``design_band_hz``, ``design_error``,
+        ``design_reduction``); a rigid model is used as it is. A float
+        residualises the modes above it (Hz); None keeps the full plant.
+        ``plant`` stays the full active plant: the designs of
+        :func:`h2_design` and :func:`hinf_design` are closed around it.
 
     Returns
     -------
@@ -238,6 +249,10 @@ def generalized_plant(model, performance=None, *, speed: float = 10.0,
     ...
     ValueError: performance: unknown performance output 'pilot_comfort'; have seat, ...
     """
+    given = dict(performance=performance, speed=speed, roughness_class=roughness_class,
+                 pade_order=pade_order, sensors=sensors, acc_noise=acc_noise, rate_noise=rate_noise,
+                 stroke_noise=stroke_noise, name=name, occupant=occupant, actuator=actuator,
+                 rolloff=rolloff, delay=delay, delay_order=delay_order, load=load)
     if isinstance(model, ActivePlant):
         plant = model if sensors == "realistic" else active_plant(model.model, sensors)
     else:
@@ -253,8 +268,9 @@ def generalized_plant(model, performance=None, *, speed: float = 10.0,
                              ("stroke_noise", stroke_noise, "m/sqrt(Hz)")):
         noise[arg.split("_")[0]] = positive(arg, value, unit)
     terms = _performance_terms(plant, performance, occupant)
+    _, red = design_plant(plant, band)
 
-    sysp = plant.system
+    sysp = plant.system if red is None else red.system
     A, B, C, D = (np.asarray(M, dtype=float) for M in (sysp.A, sysp.B, sysp.C, sysp.D))
     nx = A.shape[0]
     ri = [sysp.input_labels.index(r) for r in plant.disturbances]
@@ -350,6 +366,10 @@ def generalized_plant(model, performance=None, *, speed: float = 10.0,
               "pade_order": int(pade_order), "acc_noise": noise["acc"],
               "rate_noise": noise["rate"], "stroke_noise": noise["stroke"],
               "shaping_pole": a, "runway_intensity": q}
+    if red is not None:
+        params.update(design_band_hz=red.f_max, design_error=red.judged_error, design_reduction=red,
+                      design_search=isinstance(band, str),
+                      design_rebuild=functools.partial(generalized_plant, model, **given))
     G = GeneralizedPlant(system, tuple(w_names), tuple(plant.controls), tuple(z_names),
                          tuple(plant.sensors), plant, params)
     if actuator is not None or rolloff is not None or delay or load is not None:
@@ -466,6 +486,11 @@ class RobustDesign(Result):
                 if np.isfinite(self.gamma_bounds[0]) else ""))
         lines.append(f"  closed loop w -> z: H2 norm {self.h2_norm:.6g}, H-infinity norm "
                      f"{self.hinf_norm:.6g}, {'stable' if self.stable else 'UNSTABLE'}")
+        red = self.generalized_plant.parameters.get("design_reduction")
+        if red is not None:
+            lines.append(f"  designed on the plant with {red.text()}; "
+                         + ("closed around the full plant: "
+                            + ("stable" if self.design is None or self.design.stable else "UNSTABLE")))
         return "\n".join(lines)
 
 
@@ -508,9 +533,38 @@ def _finish(G, s, kind, name, Ak, Bk, Ck, X, Y, gamma, bounds, h2_ric, params) -
     if G.plant is not None:
         design = closed_loop_design(
             name, kind, G.plant, K, -np.asarray(K.C), argument="P",
-            parameters={k: v for k, v in params.items() if isinstance(v, (int, float))})
+            parameters={k: v for k, v in params.items() if isinstance(v, (int, float))},
+            reduction=params.get("design_reduction"))
     return RobustDesign(name, kind, K, G, cl, gamma, bounds, h2_norm(cl), hinf_norm(cl),
                         h2_ric, X, Y, design, params)
+
+
+def _searched(G: GeneralizedPlant, make, kind: str, name: str) -> RobustDesign:
+    """``make(G)``, or on a residualised design plant the first that is stable on the full plant.
+
+    :func:`aircraft_ss.active.designs.search_design_plants` for the generalized plant: the
+    design on ``G``, else on ``G`` rebuilt keeping one more mode at a time, then on the full plant."""
+    red = G.parameters.get("design_reduction")
+    if red is None or not G.parameters.get("design_search") or G.plant is None:
+        return make(G)
+    tries = []
+    for cut in [red.f_max] + _higher_cuts(G.plant, red):
+        Gc = G if cut == red.f_max else G.parameters["design_rebuild"](band=cut)
+        where = ("the full plant" if cut is None else
+                 f"the plant residualised above {Gc.parameters['design_band_hz']:.4g} Hz")
+        try:
+            d = make(Gc)
+        except (ValueError, np.linalg.LinAlgError) as exc:
+            tries.append(f"on {where}: {' '.join(str(exc).split())[:160]}")
+            continue
+        d.parameters["design_tries"] = len(tries) + 1
+        if d.design is not None:
+            d.design.parameters["design_tries"] = len(tries) + 1
+        return d
+    raise UnstableDesignError(
+        f"{kind} design {name!r}: no design plant gives a closed loop stable on the full plant (the "
+        f"residualised modes are destabilised by the controller, or the Riccati equations on the full "
+        f"plant fail): " + "; ".join(tries))
 
 
 def h2_design(P, nmeas: int | None = None, ncon: int | None = None, *,
@@ -574,6 +628,11 @@ def h2_design(P, nmeas: int | None = None, ncon: int | None = None, *,
     """
     G = as_generalized(P, nmeas, ncon)
     identifier("name", name)
+    return _searched(G, lambda G: _h2(G, name), "h2", name)
+
+
+def _h2(G: GeneralizedPlant, name: str) -> RobustDesign:
+    """:func:`h2_design` on one generalized plant."""
     s = standard_form(G)
     X = care(s.A, s.B2, s.C1.T @ s.C1, np.eye(s.B2.shape[1]), s.C1.T @ s.D12)
     Y = care(s.A.T, s.C2.T, s.B1 @ s.B1.T, np.eye(s.C2.shape[0]), s.B1 @ s.D21.T)
@@ -676,10 +735,16 @@ def hinf_design(P, nmeas: int | None = None, ncon: int | None = None, *,
     identifier("name", name)
     tol = positive("tol", tol, "-")
     gamma_max = positive("gamma_max", gamma_max, "closed-loop norm unit")
+    if gamma is not None:
+        gamma = positive("gamma", gamma, "closed-loop norm unit")
+    return _searched(G, lambda G: _hinf(G, gamma, tol, gamma_max, name), "hinf", name)
+
+
+def _hinf(G: GeneralizedPlant, gamma, tol: float, gamma_max: float, name: str) -> RobustDesign:
+    """:func:`hinf_design` on one generalized plant."""
     s = standard_form(G)
     bounds = (math.nan, math.nan)
     if gamma is not None:
-        gamma = positive("gamma", gamma, "closed-loop norm unit")
         X, Y, why = hinf_riccati(s, gamma)
         if why is not None:
             lo, hi = bisect_gamma(s, tol, gamma_max)

@@ -48,6 +48,7 @@ _EXPORTS = {
     'balanced_truncation': '.reduction',
     'modal_truncation': '.reduction',
     'modal_residualisation': '.reduction',
+    'residualisation_errors': '.reduction',
     'subsystem': '.signals',
     'connect_by_name': '.signals',
     'series_by_name': '.signals',

@@ -10,6 +10,7 @@ Both keep the input and output names of the system they reduce.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import control
@@ -19,7 +20,8 @@ import scipy.linalg
 from ..results import Result
 from .fastresponse import ModalForm
 
-__all__ = ["ReducedSystem", "Residualised", "balanced_truncation", "modal_truncation", "modal_residualisation"]
+__all__ = ["ReducedSystem", "Residualised", "balanced_truncation", "modal_truncation", "modal_residualisation",
+           "residualisation_errors"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -310,6 +312,17 @@ class Residualised(Result):
         The band (Hz) the error was measured on.
     errors : dict
         Output name -> its relative error (-), as ``error``.
+    judged : tuple of str
+        The outputs the residualisation was chosen on (empty: not chosen
+        from an error, see :func:`aircraft_ss.excitation.ride_band_plant`).
+    tolerance : float
+        The relative error (-) the choice had to meet on ``judged`` (NaN: none).
+    limit_hz : float
+        The highest mode (Hz) the step allowed to keep (``inf``: no step limit;
+        NaN: not chosen from an error).
+    met : bool or None
+        Whether the error on ``judged`` is within ``tolerance`` (None: no
+        tolerance).
     """
 
     system: control.StateSpace
@@ -318,6 +331,20 @@ class Residualised(Result):
     error: float
     band: tuple
     errors: dict = None
+    judged: tuple = ()
+    tolerance: float = math.nan
+    limit_hz: float = math.nan
+    met: bool | None = None
+
+    @property
+    def judged_error(self) -> float:
+        """Largest relative error (-) over the ``judged`` outputs (``error`` if none are).
+
+        Returns
+        -------
+        float
+        """
+        return self.error_of(self.judged) if self.judged else self.error
 
     def error_of(self, outputs) -> float:
         """Largest relative error (-) over some outputs.
@@ -355,10 +382,21 @@ class Residualised(Result):
         if self.removed_hz.size == 0:
             return f"no mode above {self.f_max:g} Hz: the system as it is"
         worst = max(self.errors, key=self.errors.get) if self.errors else "?"
-        return (f"{self.removed_hz.size} modes above {self.f_max:g} Hz ({self.removed_hz[0]:.4g} .. "
+        said = (f"{self.removed_hz.size} modes above {self.f_max:.4g} Hz ({self.removed_hz[0]:.4g} .. "
                 f"{self.removed_hz[-1]:.4g} Hz) residualised (their static response kept); largest "
                 f"error {self.error:.2g} of the largest response in {self.band[0]:g}-{self.band[1]:g} Hz "
                 f"(output {worst})")
+        if self.judged:
+            sub = {o: self.errors.get(o, 0.0) for o in self.judged}
+            w = max(sub, key=sub.get)
+            said += (f"; on the {len(self.judged)} ride outputs {self.judged_error:.2g} (output {w})")
+            if self.met is not None:
+                step = ("" if not np.isfinite(self.limit_hz) else
+                        f", the step keeping modes up to {self.limit_hz:.4g} Hz")
+                said += (f", within the tolerance {self.tolerance:g}" if self.met else
+                         f", ABOVE the tolerance {self.tolerance:g}: it cannot be met at this step "
+                         f"(the smallest error there{step})")
+        return said
 
     def __str__(self) -> str:
         return self.text()
@@ -433,3 +471,77 @@ def modal_residualisation(sys: control.StateSpace, f_max: float, *, band=None,
     err = (np.abs(G - Gr).max(axis=-1, keepdims=True) / np.where(peak > 0, peak, 1.0))[..., 0]
     errors = {o: float(err[i].max()) for i, o in enumerate(sys.output_labels)}
     return Residualised(red, f_max, removed, float(err.max()), band, errors)
+
+
+def residualisation_errors(sys: control.StateSpace, cuts, *, band=(0.1, 80.0), outputs=None,
+                           n_check: int = 200) -> np.ndarray:
+    r"""Relative errors of :func:`modal_residualisation` at several cuts, from one eigen-decomposition.
+
+    Parameters
+    ----------
+    sys : control.StateSpace
+        A stable continuous-time system.
+    cuts : sequence of float
+        Values of ``f_max`` (Hz): the oscillatory modes with damped frequency
+        above each are residualised.
+    band : (float, float), optional
+        Band (Hz) of the error; default 0.1-80 Hz.
+    outputs : sequence of str, optional
+        Outputs to judge (default every output).
+    n_check : int, optional
+        Log-spaced frequencies in ``band``.
+
+    Returns
+    -------
+    ndarray, shape (len(cuts), len(outputs))
+        For each cut and output: ``max_w |G - G_r| / max_w |G|``, the largest
+        over the inputs (-), as :attr:`Residualised.errors`.
+
+    Notes
+    -----
+    With ``A = V diag(lambda) V^-1`` the residualised system differs from
+    ``sys`` by the removed modes' terms only,
+
+    .. math:: G - G_r = \sum_{k\ \mathrm{removed}} c_k b_k^T
+              \left(\frac{1}{j\omega - \lambda_k} + \frac{1}{\lambda_k}\right),
+
+    so each mode's term is evaluated once and summed from the fastest mode
+    down; the same numbers as :func:`modal_residualisation` (to rounding)
+    at a fraction of the cost of one reduction per cut.
+
+    Examples
+    --------
+    >>> from aircraft_ss import paper_model
+    >>> g = paper_model().to_statespace()[["y_h_ddot"], ["r_n"]]
+    >>> e = residualisation_errors(g, [20.0], band=(0.1, 5.0))
+    >>> bool(abs(e[0, 0] - modal_residualisation(g, 20.0, band=(0.1, 5.0)).error) < 1e-9)
+    True
+    """
+    A, B, C, D = _check_sys(sys)
+    names = list(sys.output_labels)
+    outputs = names if outputs is None else list(outputs)
+    rows = [names.index(o) for o in outputs]
+    cuts = np.atleast_1d(np.asarray(cuts, dtype=float))
+    Ab, T = scipy.linalg.matrix_balance(A, permute=True, scale=True)     # Ab = T^-1 A T
+    lam, V = np.linalg.eig(Ab)
+    Bt = np.linalg.solve(V, np.linalg.solve(T, B))      # modal inputs
+    Ct = C[rows] @ T @ V                                # modal outputs
+    omega = 2 * np.pi * np.geomspace(band[0], band[1], n_check)
+    s = 1j * omega
+    G = np.broadcast_to(D[rows][..., None], (len(rows), B.shape[1], omega.size)).astype(complex)
+    terms = Ct[:, :, None, None] * Bt[None, :, :, None]           # (out, mode, in, 1)
+    G = G + np.einsum("omi,mw->oiw", terms[..., 0], 1.0 / (s[None, :] - lam[:, None]))
+    peak = np.abs(G).max(axis=-1)
+    peak = np.where(peak > 0, peak, 1.0)
+    f = np.abs(lam.imag) / (2 * np.pi)
+    order = np.argsort(-f, kind="stable")
+    out = np.zeros((cuts.size, len(rows)))
+    diff = np.zeros_like(G)
+    done = 0
+    for j in np.argsort(-cuts, kind="stable"):          # cuts from the highest down
+        while done < order.size and f[order[done]] > cuts[j]:
+            k = order[done]
+            diff += np.einsum("oi,w->oiw", terms[:, k, :, 0], 1.0 / (s - lam[k]) + 1.0 / lam[k])
+            done += 1
+        out[j] = (np.abs(diff).max(axis=-1) / peak).max(axis=-1)
+    return out

@@ -6,8 +6,12 @@ from .._deprecation import lazy_module
 
 _EXPORTS = {
     'RunwayGeometry': '.inputs',
-    'ISO2631_F_MAX': '.inputs',
-    'ride_band_plant': '.inputs',
+    'TWO_TRACKS_DEPRECATED': '.inputs',
+    'ISO2631_F_MAX': '.rideband',
+    'RIDE_BAND': '.rideband',
+    'RIDE_TOLERANCE': '.rideband',
+    'ride_band_plant': '.rideband',
+    'ride_outputs': '.rideband',
     'delayed_runway_response': '.inputs',
     'landing_impact': '.inputs',
     'runway_frequency_response': '.inputs',

@@ -13,10 +13,13 @@ not typed anywhere: :func:`runway_geometry` reads them from the model's gears
 strut hangs from, whose vertical motion (bounce + x pitch + z roll) gives its
 ``x`` aft and ``z`` left of the centre of gravity.
 
-With one track (``tracks=1``) every tyre rolls on the same profile. With two
-(``tracks=2``) each tyre left of the centre line (``z > 0``) rolls on the
-left profile, each tyre right of it on the right profile, and a tyre on the
-centre line (the nose tyre) on their mean.
+With one track (``tracks=1``) every tyre rolls on the same profile. With
+three (``tracks=3``) every tyre rolls on its own line of the surface (the
+nose on the centre line, :func:`aircraft_ss.excitation.tracks.surface_profiles`).
+Two (``tracks=2``, deprecated: :data:`TWO_TRACKS_DEPRECATED`) put each tyre
+left of the centre line (``z > 0``) on the left profile, each tyre right of
+it on the right profile, and a tyre on the centre line (the nose tyre) on
+their mean.
 """
 
 from __future__ import annotations
@@ -31,20 +34,20 @@ import numpy as np
 import scipy.signal
 
 from .._checks import check_speed, flag, frequencies, positive, uniform_grid
-from .._limits import check_samples, check_step, fastest_mode
+from .._limits import check_samples
 from ..algorithms.fastresponse import modal_forced_response, modal_frequency_response
 from ..algorithms.signals import subsystem
 from ..exceptions import ModelError
 from ..results import Result
 from .profiles import Profile
+from .rideband import ride_band_plant
 
 if TYPE_CHECKING:
     from ..model.core import Model
 
 __all__ = [
     "RunwayGeometry",
-    "ISO2631_F_MAX",
-    "ride_band_plant",
+    "TWO_TRACKS_DEPRECATED",
     "delayed_runway_response",
     "landing_impact",
     "runway_frequency_response",
@@ -146,7 +149,8 @@ class RunwayGeometry(Result):
         Returns
         -------
         ndarray, shape (n_inputs, tracks)
-            One track: all ones. Two tracks: ``[1, 0]`` for a tyre left of
+            One track: all ones. Two tracks (deprecated, see
+            :data:`TWO_TRACKS_DEPRECATED`): ``[1, 0]`` for a tyre left of
             the centre line, ``[0, 1]`` right of it, ``[0.5, 0.5]`` on it (-).
             Three: one line of the surface per tyre (the identity; the
             lines at the tyres' offsets, :func:`aircraft_ss.excitation.tracks.surface_profiles`).
@@ -155,6 +159,11 @@ class RunwayGeometry(Result):
         ------
         ModelError
             For three tracks on a model without three runway inputs.
+
+        Warns
+        -----
+        DeprecationWarning
+            For two tracks (:data:`TWO_TRACKS_DEPRECATED`).
         """
         ntr = _tracks(tracks)
         if ntr == 1:
@@ -164,6 +173,7 @@ class RunwayGeometry(Result):
                 raise ModelError(f"tracks=3 is one line per tyre; the model has {len(self.inputs)} "
                                  "runway inputs: give one profile per input with tracks=len(inputs)")
             return np.eye(3)
+        _warn_two_tracks()
         side = np.sign(np.round(self.z, 12))
         return np.column_stack([np.where(side > 0, 1.0, np.where(side < 0, 0.0, 0.5)),
                                 np.where(side < 0, 1.0, np.where(side > 0, 0.0, 0.5))])
@@ -291,6 +301,29 @@ def runway_geometry(model: Model) -> RunwayGeometry:
 
 # ---------------------------------------------------------------------------
 # validation
+
+
+#: Why ``tracks=2`` is deprecated, and what to use instead (the text of its warning).
+TWO_TRACKS_DEPRECATED = (
+    "tracks=2 puts a tyre on the centre line (the nose tyre) on the mean of the two tracks, "
+    "which on an isotropic runway carries only (1 + rho)/2 of the spectrum of the centre line "
+    "(rho the coherence of the two main tracks), half of it for independent tracks, and so lowers "
+    "the seat a_w; it is deprecated. "
+    "For a random runway use tracks=3 with aircraft_ss.excitation.surface_profiles(..., "
+    "runway_geometry(model).z) (the nose on the centre line, coherent with each main track); for "
+    "a measured pair of wheel paths, where no centre line was measured, give tracks=3 with your "
+    "estimate of the centre line as the nose profile (the mean, if that is the choice)")
+
+
+def _warn_two_tracks() -> None:
+    """The deprecation warning of ``tracks=2``, pointed at the first caller outside the package."""
+    import sys
+
+    frame, level = sys._getframe(1), 1
+    root = __name__.split(".")[0]
+    while frame is not None and frame.f_globals.get("__name__", "").split(".")[0] == root:
+        frame, level = frame.f_back, level + 1
+    warnings.warn(TWO_TRACKS_DEPRECATED, DeprecationWarning, stacklevel=level)
 
 
 def _tracks(tracks) -> int:
@@ -576,82 +609,6 @@ def _warn_unseen(profiles, geometry) -> None:
             return
 
 
-#: Upper end of the frequency range of ISO 2631-1:1997 for health, comfort and perception
-#: (0.5 to 80 Hz, clause 1): the modes a ride run must resolve at least up to here.
-ISO2631_F_MAX = 80.0
-
-
-def ride_band_plant(model: Model, plant: control.StateSpace, dt=None, band="auto", *, argument: str = "t"):
-    """The plant a time run steps: modes above the ride band residualised, chosen and stated.
-
-    Parameters
-    ----------
-    model : Model
-        The model (for the names of its modes in messages).
-    plant : control.StateSpace
-        Its plant (or a part of it), stepped exactly by the modal first-order hold.
-    dt : float, optional
-        The run's step (s); None for a default grid.
-    band : "auto", float or None, optional
-        ``"auto"``: keep every mode up to the larger of 80 Hz (the top of
-        ISO 2631-1's range) and the fastest mode the step resolves with 10
-        steps per period (``1 / (10 dt)``), residualise the oscillatory modes
-        above (none for a model without such modes: the plant as it is); the
-        error is measured up to half that frequency. A float: keep
-        the modes up to that frequency (Hz). None: keep every mode.
-    argument : str, optional
-        What the step belongs to, for the message of a step that cannot
-        resolve the kept modes (default "t").
-
-    Returns
-    -------
-    plant : control.StateSpace
-        The plant to step (names kept).
-    reduction : aircraft_ss.algorithms.reduction.Residualised or None
-        What was residualised and the error it makes in the kept band; None
-        if nothing was.
-
-    Raises
-    ------
-    ValueError
-        If the step aliases a kept mode; the message names the mode (from
-        ``model.modes()``) and says to lower the step or the band.
-
-    Examples
-    --------
-    >>> from aircraft_ss import paper_model
-    >>> m = paper_model()
-    >>> plant, red = ride_band_plant(m, m.to_statespace(), dt=2e-3)
-    >>> red is None     # every mode of the paper model is below 80 Hz
-    True
-    """
-    from ..algorithms.reduction import modal_residualisation
-
-    if band == "auto":
-        f_keep = ISO2631_F_MAX if dt is None else max(ISO2631_F_MAX, 1.0 / (10.0 * dt))
-    elif band is None:
-        f_keep = None
-    else:
-        f_keep = positive("band", band, "Hz")
-    red = None
-    if f_keep is not None:
-        if fastest_mode(plant.A) / (2 * np.pi) > f_keep:
-            red = modal_residualisation(plant, f_keep, band=(0.1, f_keep / 2))
-            plant = red.system
-    if dt is not None:
-        try:
-            check_step(dt, fastest_mode(plant.A), argument, stacklevel=4)
-        except ValueError as exc:
-            f = fastest_mode(plant.A) / (2 * np.pi)
-            modes = model.modes()
-            j = int(np.argmin(np.abs(np.asarray(modes.frequencies_hz) - f)))
-            name = modes.names[j] if getattr(modes, "names", None) else f"mode {j + 1}"
-            raise ValueError(f"{exc}; the mode is {name!r} ({modes.frequencies_hz[j]:.4g} Hz); an "
-                             f"exact step needs no limit but the samples would alias it: lower "
-                             f"the step, or give band=<Hz> below it to residualise it") from None
-    return plant, red
-
-
 def taxi(model: Model, profile, speed, t=None, tracks=1, extend=False, band="auto") -> control.TimeResponseData:
     """Time response to taxiing over a runway profile, each tyre exactly delayed.
 
@@ -671,8 +628,9 @@ def taxi(model: Model, profile, speed, t=None, tracks=1, extend=False, band="aut
         tyres would meet only flat runway), in steps of ``spacing / speed`` subdivided to give at
         least 20 steps per period of the fastest oscillatory mode.
     tracks : {1, 2, 3}, optional
-        One track, two (each main tyre on its own track, the nose tyre on
-        their mean), or three: ``profile`` a line of the surface per tyre,
+        One track, two (deprecated, :data:`TWO_TRACKS_DEPRECATED`: each main
+        tyre on its own track, the nose tyre on their mean), or three:
+        ``profile`` a line of the surface per tyre,
         in the order of ``runway_geometry(model).inputs``
         (:func:`aircraft_ss.excitation.tracks.surface_profiles` at
         ``runway_geometry(model).z``: the nose on the centre line).

@@ -7,7 +7,8 @@ each main line by the coherence at ``l_l`` (:func:`surface_profiles` and
 ``tracks=3`` of :func:`aircraft_ss.excitation.taxi`;
 :func:`aircraft_ss.comfort.randomrunway.two_track_rms` spectrally). The
 older ``tracks=2`` of ``taxi`` puts the nose tyre on the mean of the two main
-tracks, which carries only ``(1 + rho) / 2`` of the spectrum. For a homogeneous and
+tracks, which carries only ``(1 + rho) / 2`` of the spectrum; it is deprecated
+(a ``DeprecationWarning``, :data:`aircraft_ss.excitation.inputs.TWO_TRACKS_DEPRECATED`). For a homogeneous and
 isotropic surface whose track spectrum is ``G_d(n) ~ n^-w`` the cross
 spectrum of two parallel tracks a distance ``d`` apart is real and equals
 ``rho(n) G_d(n)`` with the coherence function

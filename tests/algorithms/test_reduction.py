@@ -128,3 +128,15 @@ def test_reduced_lqg_controller_keeps_seat_comfort():
     a_full = res.value("iso8608_C", "lqg", "seat_a_w")
     a_red = res.value("iso8608_C", "lqg_red", "seat_a_w")
     assert abs(a_red / a_full - 1) < 0.02, (a_full, a_red)
+
+
+def test_residualisation_errors_agree_with_one_reduction_per_cut(beam_cabin):
+    from aircraft_ss.algorithms.reduction import modal_residualisation, residualisation_errors
+
+    g = beam_cabin.to_statespace()
+    cuts = [80.0, 120.0, 400.0, 800.0]
+    outs = list(g.output_labels[::3])
+    e = residualisation_errors(g, cuts, band=(0.1, 80.0), outputs=outs)
+    for c, row in zip(cuts, e):
+        r = modal_residualisation(g, c, band=(0.1, 80.0))
+        np.testing.assert_allclose(row, [r.errors[o] for o in outs], rtol=1e-6, atol=1e-9)
