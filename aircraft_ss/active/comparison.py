@@ -22,7 +22,7 @@ from ..algorithms.fastresponse import modal_forced_response
 from ..algorithms.signals import subsystem
 from ..comfort.iso2631 import evaluate as _comfort_evaluate
 from ..excitation.inputs import delayed_runway_response, runway_geometry
-from ..excitation.rideband import ride_band_plant
+from ..excitation.rideband import ISO2631_F_MAX, ride_band_plant
 from ..model.core import Model
 from ..model.statespace import output_groups
 from ..results import Result
@@ -118,6 +118,10 @@ class ComparisonResult(Result):
     occupant : str or None
         The occupant whose seat and head the metrics are (None for a model
         without one).
+    reductions : dict
+        ``(run, design) ->`` the :class:`~aircraft_ss.algorithms.reduction.Residualised`
+        of the closed loop that run stepped (the band and its error), or None
+        where every mode was kept.
     """
 
     designs: dict
@@ -125,6 +129,7 @@ class ComparisonResult(Result):
     metrics: dict
     responses: dict
     occupant: str | None = None
+    reductions: dict = None
 
     def value(self, run: str, design: str, metric: str) -> float:
         """One metric (SI units), e.g. ``value("iso8608_C", "lqr", "seat_a_w")``.
@@ -482,7 +487,10 @@ def compare(model: Model, designs, runs: Sequence[Run] | None = None, *,
     runs : sequence of Run, optional
         Default :func:`default_runs` (a 50 mm x 6 m 1-cosine bump and an
         ISO 8608 class C runway, 30 s, both at 10 m/s) at a 2 ms step, halved
-        until the fastest closed-loop mode has at least 10 steps per period.
+        until the fastest closed-loop mode up to the band (80 Hz for
+        ``"auto"``) has at least 10 steps per period; the modes above are
+        the band's (kept if the step samples them and the error needs them,
+        else residualised, each run's ``band`` said in ``reductions``).
     occupant : str, optional
         The occupant (:attr:`Model.topology`) whose seat and head give
         ``seat_a_w`` and ``head_rms``; default the first declared.
@@ -564,15 +572,26 @@ def compare(model: Model, designs, runs: Sequence[Run] | None = None, *,
         out[key] = d
     plant = active_plant(model)
     designs = {"passive": passive_design(plant), **out}
-    def loop(d, dt, argument="t"):
-        if band is None:
-            return d.closed_loop
-        return ride_band_plant(model, d.closed_loop, dt, band, argument=argument)[0]
+    reductions = {}
 
-    omega_max = max(fastest_mode(loop(d, None).A) for d in designs.values() if not d.dt)
+    def loop(d, dt, argument="t"):
+        return ride_band_plant(model, d.closed_loop, dt, band, argument=argument)
+
+    def resolved(d):
+        # the fastest closed-loop mode the default step must resolve: every one with band=None,
+        # else those up to the band (80 Hz for "auto"; the modes above are the band's to keep
+        # or residualise at the step, ride_band_plant)
+        if band is None:
+            return fastest_mode(d.closed_loop.A)
+        top = 2 * np.pi * (ISO2631_F_MAX if isinstance(band, str) else float(band))
+        im = np.abs(np.linalg.eigvals(np.asarray(d.closed_loop.A, dtype=float)).imag)
+        return float(im[im <= top * (1 + 1e-12)].max(initial=0.0))
+
+    omega_max = max(resolved(d) for d in designs.values() if not d.dt)
     if runs is None:
         # 2 ms, or the power-of-two fraction of it that gives the fastest closed-loop
-        # mode at least 10 steps per period (python-control users rerun with finer runs)
+        # mode of the ride band at least 10 steps per period (python-control users rerun
+        # with finer runs)
         dt = 2e-3
         while omega_max > 0 and dt > 2 * np.pi / omega_max / 10:
             dt /= 2
@@ -594,7 +613,8 @@ def compare(model: Model, designs, runs: Sequence[Run] | None = None, *,
     for r in runs:
         dt = float(r.time[1] - r.time[0])
         for k, d in designs.items():
-            loops[r.name, k] = loop(d, dt, f"runs: run {r.name!r}")
+            loops[r.name, k], reductions[r.name, k] = (
+                (d.closed_loop, None) if band is None else loop(d, dt, f"runs: run {r.name!r}"))
         check_step(dt, max(fastest_mode(loops[r.name, k].A) for k in designs),
                    f"runs: run {r.name!r}", stacklevel=3)
     metrics, responses = {}, {}
@@ -603,4 +623,4 @@ def compare(model: Model, designs, runs: Sequence[Run] | None = None, *,
             resp = _simulate(d, r, loops[r.name, k])
             responses[r.name, k] = resp
             metrics[r.name, k] = _metrics(resp, d.plant, occ)
-    return ComparisonResult(designs, runs, metrics, responses, occ)
+    return ComparisonResult(designs, runs, metrics, responses, occ, reductions)

@@ -539,11 +539,13 @@ def _finish(G, s, kind, name, Ak, Bk, Ck, X, Y, gamma, bounds, h2_ric, params) -
                         h2_ric, X, Y, design, params)
 
 
-def _searched(G: GeneralizedPlant, make, kind: str, name: str) -> RobustDesign:
+def _searched(G: GeneralizedPlant, make, kind: str, name: str, screen=None) -> RobustDesign:
     """``make(G)``, or on a residualised design plant the first that is stable on the full plant.
 
     :func:`aircraft_ss.active.designs.search_design_plants` for the generalized plant: the
-    design on ``G``, else on ``G`` rebuilt keeping one more mode at a time, then on the full plant."""
+    design on ``G``, else on ``G`` rebuilt keeping one more mode at a time, then on the full plant.
+    ``screen(G)`` (raising where it fails) is tried first on each (the H2 design before an
+    H-infinity bisection: a tenth of its cost)."""
     red = G.parameters.get("design_reduction")
     if red is None or not G.parameters.get("design_search") or G.plant is None:
         return make(G)
@@ -553,6 +555,8 @@ def _searched(G: GeneralizedPlant, make, kind: str, name: str) -> RobustDesign:
         where = ("the full plant" if cut is None else
                  f"the plant residualised above {Gc.parameters['design_band_hz']:.4g} Hz")
         try:
+            if screen is not None and cut is not None:
+                screen(Gc)
             d = make(Gc)
         except (ValueError, np.linalg.LinAlgError) as exc:
             tries.append(f"on {where}: {' '.join(str(exc).split())[:160]}")
@@ -737,7 +741,8 @@ def hinf_design(P, nmeas: int | None = None, ncon: int | None = None, *,
     gamma_max = positive("gamma_max", gamma_max, "closed-loop norm unit")
     if gamma is not None:
         gamma = positive("gamma", gamma, "closed-loop norm unit")
-    return _searched(G, lambda G: _hinf(G, gamma, tol, gamma_max, name), "hinf", name)
+    return _searched(G, lambda G: _hinf(G, gamma, tol, gamma_max, name), "hinf", name,
+                     screen=lambda G: _h2(G, name))
 
 
 def _hinf(G: GeneralizedPlant, gamma, tol: float, gamma_max: float, name: str) -> RobustDesign:

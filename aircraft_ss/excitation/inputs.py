@@ -319,7 +319,7 @@ def _warn_two_tracks() -> None:
     """The deprecation warning of ``tracks=2``, pointed at the first caller outside the package."""
     import sys
 
-    frame, level = sys._getframe(1), 1
+    frame, level = sys._getframe(1), 2
     root = __name__.split(".")[0]
     while frame is not None and frame.f_globals.get("__name__", "").split(".")[0] == root:
         frame, level = frame.f_back, level + 1

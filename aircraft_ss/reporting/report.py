@@ -613,6 +613,9 @@ def _section_active(w: _Writer) -> str:
     text = str(cmp)
     w.text("active_comparison.txt", text + "\n")
     rough = cmp.runs[-1].name
+    planned = [f"{d.name} on the plant residualised above {d.reduction.f_max:.4g} Hz (error "
+               f"{d.reduction.judged_error:.2g} of the largest response on the ride outputs, "
+               f"0.1-80 Hz)" for d in cmp.designs.values() if getattr(d, "reduction", None) is not None]
     red = {d: 100 * cmp.reduction(rough, d) for d in cmp.designs if d != "passive"}
     said = ", ".join(f"{d} {v:.0f} %" for d, v in red.items())
     return "\n".join([
@@ -627,6 +630,9 @@ def _section_active(w: _Writer) -> str:
         "The LQG, H2 and H-infinity designs measure fuselage accelerations at the gear mounts, "
         "gear strokes and the seat-floor acceleration only. Text: [active_comparison.txt](active_comparison.txt).",
         *([""] + [f"Not built on this model: {', '.join(failed)}."] if failed else []),
+        *([""] + ["Designed on a residualised plant (the fast element modes make the Riccati "
+                  "equations on the full plant inaccurate) and closed around the full plant, where "
+                  f"every loop is stable: {'; '.join(planned)}."] if planned else []),
         "",
         "```", text, "```", "",
         "Runway height to head acceleration, open loop against each closed loop (one line "

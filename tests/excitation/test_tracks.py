@@ -145,3 +145,29 @@ def test_the_smooth_surface_is_coherent_where_the_gamma_function_overflowed():
     # issue 25: waviness 400 gave 0 (Gamma(200) overflows and nan_to_num hid it)
     expected = 1 - (2 * np.pi * 0.003) ** 2 / 796
     assert isotropic_coherence(0.001, 3.0, waviness=400.0) == pytest.approx(expected, rel=1e-9)
+
+
+def test_two_tracks_are_deprecated_for_tracks_3():
+    import warnings
+
+    from aircraft_ss import paper_model
+    from aircraft_ss.excitation import TWO_TRACKS_DEPRECATED, runway_geometry
+    from aircraft_ss.excitation import profiles as runway
+    from aircraft_ss.excitation.inputs import taxi_inputs
+
+    model = paper_model()
+    left = runway.one_minus_cosine(0.03, 2.0, total_length=30.0)
+    right = runway.one_minus_cosine(0.0, 2.0, total_length=30.0)
+    with pytest.warns(DeprecationWarning, match="tracks=3") as caught:
+        t, U2 = taxi_inputs(model, (left, right), 15.0, tracks=2)
+    assert caught[0].filename == __file__            # pointed at the caller, not the package
+    assert "(1 + rho)/2" in TWO_TRACKS_DEPRECATED
+    # what it did is still what tracks=3 does with the mean as the nose's profile, explicitly
+    g = runway_geometry(model)
+    mean = runway.Profile(left.distance, (left.height + right.height) / 2, name="centre")
+    by_side = {1.0: left, -1.0: right, 0.0: mean}
+    three = tuple(by_side[float(np.sign(np.round(z, 12)))] for z in g.z)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", DeprecationWarning)
+        _, U3 = taxi_inputs(model, three, 15.0, t=t, tracks=3)
+    np.testing.assert_allclose(U3, U2, atol=1e-15)
