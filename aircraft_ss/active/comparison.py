@@ -497,9 +497,10 @@ def compare(model: Model, designs, runs: Sequence[Run] | None = None, *,
     band : "auto", float or None, optional
         The closed-loop modes the runs keep
         (:func:`aircraft_ss.excitation.ride_band_plant`): by default the
-        oscillatory ones above the larger of 80 Hz and what a run's step
-        resolves are residualised (a beam fuselage's element modes); None
-        keeps every mode.
+        modes up to the lowest cut within the ride-band tolerance that a
+        run's step samples are kept and the oscillatory ones above are
+        residualised (a beam fuselage's element modes; what was chosen is in
+        ``reductions``); None keeps every mode.
 
     Returns
     -------

@@ -639,8 +639,9 @@ def taxi(model: Model, profile, speed, t=None, tracks=1, extend=False, band="aut
         at the last height. Default False (a longer run is an error).
     band : "auto", float or None, optional
         Modes above the ride band (:func:`ride_band_plant`): by default those
-        above 80 Hz and above what the step resolves are residualised (a
-        beam fuselage's high element modes), with the error stated in
+        above the lowest cut within the ride-band tolerance that the step
+        samples are residualised (a beam fuselage's high element modes),
+        with the cut, the error and whether it met the tolerance in
         ``.reduction``; a float keeps the modes up to it (Hz); None keeps
         every mode.
 

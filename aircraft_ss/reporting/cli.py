@@ -389,8 +389,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--dt", type=float, default=None,
                    help="step (s) of the linear time runs; default 0.002")
     p.add_argument("--band", default="auto",
-                   help="modes the time runs keep: 'auto' (default: residualise those above the "
-                        "larger of 80 Hz and 1/(10 dt)), a frequency in Hz, or 'all'")
+                   help="modes the time runs keep: 'auto' (default: up to the lowest cut within "
+                        "5 %% on the ride outputs over 0.1-80 Hz that the step samples, the rest "
+                        "residualised), a frequency in Hz, or 'all'")
     p.set_defaults(func=cmd_report)
 
     add_comfort_parser(sub)

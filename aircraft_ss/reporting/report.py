@@ -683,8 +683,12 @@ def write_report(out, force: bool = False, progress: Callable[[str], None] | Non
         Step (s) of the linear time runs (the comfort run); default 2 ms.
     band : "auto", float or None, optional
         The modes those runs keep (:func:`aircraft_ss.excitation.ride_band_plant`):
-        ``"auto"`` residualises the oscillatory modes above the larger of
-        80 Hz and ``1 / (10 dt)``; a frequency (Hz); None keeps every mode.
+        ``"auto"`` keeps the modes up to the lowest cut whose residualised
+        plant is within :data:`aircraft_ss.excitation.RIDE_TOLERANCE` on the
+        ride outputs over 0.1-80 Hz (ISO 2631-1) and that the step samples,
+        and residualises the rest (the comfort section says which, the error,
+        and whether the tolerance was met); a frequency (Hz); None keeps
+        every mode.
         The index states what was used; a section that does not apply to
         the model is listed there with the reason.
 
@@ -739,7 +743,8 @@ def write_report(out, force: bool = False, progress: Callable[[str], None] | Non
     except BaseException:
         w.close(complete=False)   # a failed run still owns what it wrote: a rerun may replace it
         raise
-    band_said = {"auto": "modes above the larger of 80 Hz and 1/(10 dt) residualised where there are any",
+    band_said = {"auto": "modes above the lowest cut within 5 % on the ride outputs over 0.1-80 Hz "
+                         "(ISO 2631-1) that the step samples residualised where there are any",
                  None: "every mode kept"}.get(band, f"modes above {band} Hz residualised") \
         if isinstance(band, (str, type(None))) else f"modes above {band:g} Hz residualised"
     settings = (f"Linear time runs at a step of {(dt or 2e-3) * 1e3:g} ms, {band_said} "

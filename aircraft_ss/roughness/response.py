@@ -577,7 +577,11 @@ def runway_response(profile, model=None, speeds=None, *, rotation_speed=None, co
         tracks of a measured profile (by their lateral offsets, left
         positive), or a ``(left, right)`` pair of Profiles, each tyre on its
         side's track and a tyre on the centre line on their mean
-        (:meth:`aircraft_ss.excitation.RunwayGeometry.track_weights`).
+        (:meth:`aircraft_ss.excitation.RunwayGeometry.track_weights`): no
+        centre line is measured, so the mean is the estimate used here, and
+        the deprecation warning of ``tracks=2`` (meant for random runways,
+        where ``tracks=3`` puts the nose on the surface's centre line) is
+        not given.
 
     Returns
     -------
@@ -649,7 +653,7 @@ def runway_response(profile, model=None, speeds=None, *, rotation_speed=None, co
     nt = len(speeds)
     kinds = [fn if i < nt else (_nonlinear_takeoff if nonlinear else _linear_takeoff) for i, _ in flat]
     if executor is None:
-        results = [k(*a) for k, (_, a) in zip(kinds, flat)]
+        results = [_call(k, a) for k, (_, a) in zip(kinds, flat)]
     else:
         results = list(executor.map(_call, kinds, [a for _, a in flat]))
     grouped = [[r for (i, _), r in zip(flat, results) if i == g] for g in range(len(tasks))]
@@ -662,4 +666,10 @@ def runway_response(profile, model=None, speeds=None, *, rotation_speed=None, co
 
 
 def _call(fn, args):
-    return fn(*args)
+    import warnings
+
+    with warnings.catch_warnings():
+        # a measured pair of wheel paths has no centre line: the mean is this function's stated
+        # choice for the nose tyre, not the deprecated stand-in for a random runway's centre line
+        warnings.filterwarnings("ignore", message="tracks=2", category=DeprecationWarning)
+        return fn(*args)
