@@ -11,6 +11,7 @@ _EXPORTS = {
     'NonlinearComparison': '.closedloop',
     'closed_loop_run': '.closedloop',
     'compare_nonlinear': '.closedloop',
+    'lagged_loop_growth': '.closedloop',
     'DropTest': '.droptest',
     'drop_test': '.droptest',
     'GroundRun': '.groundrun',

@@ -17,6 +17,7 @@ passive nonlinear aircraft and beside the linear closed loop's prediction.
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
@@ -30,7 +31,8 @@ from .integrators import METHODS
 from .plant import RK4_LIMIT, GroundPlant
 from .scenarios import _ground_profiles, check_resolution, run_steps, runway_inputs
 
-__all__ = ["ActuatorLimits", "ClosedLoopRun", "NonlinearComparison", "closed_loop_run", "compare_nonlinear"]
+__all__ = ["ActuatorLimits", "ClosedLoopRun", "NonlinearComparison", "closed_loop_run", "compare_nonlinear",
+           "lagged_loop_growth"]
 
 
 @dataclass(frozen=True)
@@ -156,6 +158,46 @@ def closed_loop_run_plot(result, *, ax=None, fig=None):
     return finish_plot(ax, lines, xlabel="time (s)", ylabel="actuator force (kN)", title=f"design {result.design!r}")
 
 
+def lagged_loop_growth(design, lag: float) -> float:
+    r"""Largest real part (1/s) of a continuous design's loop with a first-order actuator lag.
+
+    Parameters
+    ----------
+    design : ActiveDesign
+        A continuous design (``design.dt`` None).
+    lag : float
+        Time constant (s) of the lag between the command and the gear force, > 0.
+
+    Returns
+    -------
+    float
+        The largest real part of the eigenvalues (1/s) of the linear loop
+        :math:`\dot x = A x + B_u f`, :math:`\dot x_k = A_k x_k + B_k y`,
+        :math:`\tau \dot f = C_k x_k + D_k y - f`, :math:`y = C_y x + D_{yu} f`
+        (the plant the controller is closed around, runway at rest): negative
+        for a loop the lag leaves stable.
+
+    Examples
+    --------
+    >>> from aircraft_ss import paper_model
+    >>> from aircraft_ss.active import skyhook_design
+    >>> bool(lagged_loop_growth(skyhook_design(paper_model()), 0.01) < 0)
+    True
+    """
+    lag = positive("lag", lag, "s")
+    s, k = design.measured_plant(), design.controller
+    ui = [s.input_labels.index(u) for u in k.output_labels]
+    yi = [s.output_labels.index(y) for y in k.input_labels]
+    A, B, C, D = (np.asarray(m, dtype=float) for m in (s.A, s.B, s.C, s.D))
+    Ak, Bk, Ck, Dk = (np.asarray(m, dtype=float) for m in (k.A, k.B, k.C, k.D))
+    Bu, Cy, Dyu = B[:, ui], C[yi], D[yi][:, ui]
+    n, nk, nu = A.shape[0], Ak.shape[0], len(ui)
+    Acl = np.block([[A, np.zeros((n, nk)), Bu],
+                    [Bk @ Cy, Ak, Bk @ Dyu],
+                    [Dk @ Cy / lag, Ck / lag, (Dk @ Dyu - np.eye(nu)) / lag]])
+    return float(np.linalg.eigvals(Acl).real.max())
+
+
 def closed_loop_run(plant: GroundPlant, design, profile, speed, duration, dt=1e-3,
                     limits: ActuatorLimits = ActuatorLimits(), method="auto") -> ClosedLoopRun:
     """A taxi run of the nonlinear plant under an active-gear design.
@@ -200,8 +242,15 @@ def closed_loop_run(plant: GroundPlant, design, profile, speed, duration, dt=1e-
     ModelError
         If the design's actuators are not the model's.
     ValueError
-        For a step too coarse for the closed loop, or a sampled design whose
-        sample time is not a whole number of steps.
+        For a step too coarse for the closed loop, a sampled design whose
+        sample time is not a whole number of steps, or a continuous design
+        whose loop the actuator lag makes unstable
+        (:func:`lagged_loop_growth` >= 0) and whose run diverges.
+
+    Warns
+    -----
+    UserWarning
+        For a continuous design whose loop the actuator lag makes unstable.
 
     Notes
     -----
@@ -222,6 +271,18 @@ def closed_loop_run(plant: GroundPlant, design, profile, speed, duration, dt=1e-
     T = positive("duration", duration, "s")
     if design.dt:
         return _closed_loop_sampled(plant, design, profile, V, T, dt, limits)
+    grow = lagged_loop_growth(design, limits.lag)
+    if grow >= 0:
+        red = getattr(design, "reduction", None)
+        warnings.warn(
+            f"design {design.name!r}: its loop is stable without the actuator lag but unstable with the "
+            f"lag of {limits.lag:g} s (linearised at the static equilibrium, largest real part "
+            f"{grow:.4g} 1/s), so the run may grow until the actuators saturate or diverge; the design "
+            "does not know the actuator"
+            + (f" (and was designed on the plant with {red.text()})" if red is not None else "")
+            + "; give ActuatorLimits(lag=...) nearer the design's assumption, or design with the "
+            "actuator's dynamics (generalized_plant(..., actuator=Actuator(...)))",
+            UserWarning, stacklevel=2)
     if method == "auto":
         method = "waveform"
     if method in ("etdrk4", "waveform"):
@@ -575,6 +636,13 @@ def compare_nonlinear(plant: GroundPlant, designs, profile, speed, duration, dt=
         return a_w(t, resp.outputs[list(resp.output_labels).index(seat)])
 
     runs = [closed_loop_run(plant, d, profile, speed, duration, dt, limits, method) for d in designs]
+    for d, r in zip(designs, runs):
+        if not np.all(np.isfinite(r.run.seat_acceleration)):
+            grow = lagged_loop_growth(d, limits.lag) if not d.dt else float("nan")
+            raise ValueError(f"design {d.name!r}: the run on the nonlinear plant diverged (non-finite "
+                             f"response); its loop with the actuator lag of {limits.lag:g} s has a "
+                             f"largest real part of {grow:.4g} 1/s: give ActuatorLimits(lag=...) nearer "
+                             "the design's assumption, or design with the actuator's dynamics")
     return NonlinearComparison(
         tuple(d.name for d in designs), a_w(t, passive.seat_acceleration),
         linear(passive_design(model)),

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import time
+import warnings
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -274,7 +275,13 @@ def _nonlinear_active(plant) -> dict:
     if not designs:
         return {"caption": "No active design could be built on this model: " + "; ".join(failed) + ".",
                 "rows": []}
-    cmp = compare_nonlinear(plant, designs, rough, speed, duration, limits=limits, method="waveform")
+    from ..nonlinear.closedloop import lagged_loop_growth
+
+    lagged = {d.name: lagged_loop_growth(d, limits.lag) for d in designs}
+    unstable = [f"{k} (largest real part {v:.3g} 1/s)" for k, v in lagged.items() if v >= 0]
+    with warnings.catch_warnings():
+        warnings.filterwarnings("ignore", message=".*unstable with the", category=UserWarning)
+        cmp = compare_nonlinear(plant, designs, rough, speed, duration, limits=limits, method="waveform")
     rows = ["| design | seat a_w nonlinear (m/s^2) | reduction | linear prediction (m/s^2) | reduction "
             "| peak force (kN) | saturated (share of time) |", "|---|---:|---:|---:|---:|---:|---:|"]
     for r in cmp.table():
@@ -290,7 +297,10 @@ def _nonlinear_active(plant) -> dict:
                f"{speed:g} m/s, {duration:g} s, seed {seed}, actuators saturating at "
                f"{limits.force / 1e3:g} kN with a {limits.lag * 1e3:g} ms lag; the linear prediction is the "
                "linear closed loop without limits; the waveform method at 1 ms. Seat `a_w` after 2 s "
-               "settling" + (f" (not built on this model: {'; '.join(failed)})" if failed else "") + ":")
+               "settling" + (f" (not built on this model: {'; '.join(failed)})" if failed else "")
+               + (f". UNSTABLE with the actuator lag (the designs assume an ideal actuator; their "
+                  f"nonlinear figures are bounded by the saturation, not predictions): "
+                  f"{', '.join(unstable)}" if unstable else "") + ":")
     return {"caption": caption, "rows": rows}
 
 

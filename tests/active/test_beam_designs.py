@@ -112,7 +112,13 @@ def test_every_kind_is_built_on_a_beam_model_and_stable_on_the_full_plant(beam_c
 @pytest.mark.slow
 def test_compare_and_the_nonlinear_comparison_take_all_five_on_a_beam_model(beam_cabin, beam_designs):
     from aircraft_ss.excitation import profiles as runway
-    from aircraft_ss.nonlinear import GroundPlant, compare_nonlinear
+    from aircraft_ss.nonlinear import (
+        ActuatorLimits,
+        GroundPlant,
+        closed_loop_run,
+        compare_nonlinear,
+        lagged_loop_growth,
+    )
 
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)
@@ -124,9 +130,26 @@ def test_compare_and_the_nonlinear_comparison_take_all_five_on_a_beam_model(beam
         red = res.reductions[run, d]
         assert red is None or red.judged
     profile = runway.iso8608("C", 40.0, seed=2)
-    nl = compare_nonlinear(GroundPlant(beam_cabin), list(beam_designs.values()), profile, 10.0, 1.0)
-    assert nl.designs == ("skyhook", "lqr", "lqg", "h2", "hinf")
+    plant = GroundPlant(beam_cabin)
+    # the designs assume an ideal actuator: the default 10 ms lag destabilises the beam's
+    # lightly damped modes, and the run says so instead of diverging
+    with pytest.warns(UserWarning, match="unstable with the lag"):
+        closed_loop_run(plant, beam_designs["lqg"], profile, 10.0, 0.2)
+    assert lagged_loop_growth(beam_designs["lqg"], 1e-2) > 0
+    # skyhook, LQR and LQG are stable with a fast enough actuator and run on the nonlinear plant
+    limits = ActuatorLimits(lag=1e-5)
+    first = [beam_designs[k] for k in ("skyhook", "lqr", "lqg")]
+    assert all(lagged_loop_growth(d, limits.lag) < 0 for d in first)
+    nl = compare_nonlinear(plant, first, profile, 10.0, 1.0, limits=limits)
+    assert nl.designs == ("skyhook", "lqr", "lqg")
     assert np.all(np.isfinite(nl.nonlinear)) and np.all(np.isfinite(nl.linear))
+    # the H2 and H-infinity designs are not, even then (central controllers with poles near
+    # 1e5 rad/s that lean on the sensors' direct feedthrough of the force): the comparison says so
+    h2 = beam_designs["h2"].design
+    assert lagged_loop_growth(h2, limits.lag) > 0
+    with pytest.warns(UserWarning, match="unstable with the lag"), \
+            pytest.raises(ValueError, match="diverged"):
+        compare_nonlinear(plant, [beam_designs["h2"]], profile, 10.0, 1.0, limits=limits)
 
 
 @pytest.mark.slow
