@@ -286,7 +286,16 @@ def closed_loop_run(plant: GroundPlant, design, profile, speed, duration, dt=1e-
     if method == "auto":
         method = "waveform"
     if method in ("etdrk4", "waveform"):
-        return _closed_loop_etd(plant, design, profile, V, T, dt, limits, method)
+        try:
+            return _closed_loop_etd(plant, design, profile, V, T, dt, limits, method)
+        except ValueError as exc:
+            if grow < 0:
+                raise
+            raise ValueError(f"design {design.name!r}: the run on the nonlinear plant diverged ("
+                             f"{' '.join(str(exc).split())}): its loop with the actuator lag of "
+                             f"{limits.lag:g} s is unstable (largest real part {grow:.4g} 1/s); give "
+                             "ActuatorLimits(lag=...) nearer the design's assumption, or design with "
+                             "the actuator's dynamics") from None
     if method != "rk4":
         raise ValueError(f"method must be one of {', '.join(map(repr, METHODS))}, got {method!r}")
     dt, N = run_steps(plant, T, dt, "rk4")
