@@ -13,6 +13,7 @@ def beam_report(tmp_path_factory, beam_cabin):
     return out, lines
 
 
+@pytest.mark.slow      # the report on a beam model: every design, its search, the nonlinear runs (minutes)
 def test_every_applicable_section_is_written(beam_report, beam_cabin):
     out, _ = beam_report
     index = (out / "index.md").read_text()
@@ -23,8 +24,12 @@ def test_every_applicable_section_is_written(beam_report, beam_cabin):
         assert (out / name).is_file(), name
     # the comfort run states what its step left out
     assert "residualised" in index and "Stepped at 2 ms" in index
+    # every design kind is built, the ones on a residualised plant say so
+    assert "Not built on this model" not in index.split("## Active landing gear")[1].split("\n## ")[0]
+    assert "Designed on a residualised plant" in index
 
 
+@pytest.mark.slow
 def test_the_index_says_why_a_section_is_left_out(beam_report):
     out, lines = beam_report
     index = (out / "index.md").read_text()
