@@ -621,6 +621,14 @@ def h2_design(P, nmeas: int | None = None, ncon: int | None = None, *,
     controller of the plant with process noise :math:`B_1 w`, measurement
     noise :math:`D_{21} w` and cost :math:`E[z^T z]`.
 
+    On a generalized plant that :func:`generalized_plant` built on a
+    residualised plant (``band="auto"`` on a model with modes above 80 Hz),
+    the design whose loop around the full active plant is unstable is
+    rebuilt keeping one more mode at a time, then on the full plant, and the
+    first stable one is returned (``parameters["design_tries"]``;
+    :func:`aircraft_ss.active.designs.search_design_plants`). The same holds
+    for :func:`hinf_design`, each level screened by the H2 design first.
+
     Examples
     --------
     >>> import control
