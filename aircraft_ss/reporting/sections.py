@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import warnings
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -227,7 +228,13 @@ def _nonlinear_active(plant) -> dict:
     if not designs:
         return {"caption": "No active design could be built on this model: " + "; ".join(failed) + ".",
                 "rows": []}
-    cmp = compare_nonlinear(plant, designs, rough, speed, duration, limits=limits)   # the fastest installed
+    from ..nonlinear.closedloop import lagged_loop_growth
+
+    lagged = {d.name: lagged_loop_growth(d, limits.lag) for d in designs}
+    unstable = [f"{k} (largest real part {v:.3g} 1/s)" for k, v in lagged.items() if v >= 0]
+    with warnings.catch_warnings():
+        warnings.filterwarnings("ignore", message=".*unstable with the", category=UserWarning)
+        cmp = compare_nonlinear(plant, designs, rough, speed, duration, limits=limits)   # the fastest installed
     methods = sorted({r.run.method for r in cmp.runs})
     rows = ["| design | seat a_w nonlinear (m/s^2) | reduction | linear prediction (m/s^2) | reduction "
             "| peak force (kN) | saturated (share of time) |", "|---|---:|---:|---:|---:|---:|---:|"]
@@ -243,8 +250,11 @@ def _nonlinear_active(plant) -> dict:
     caption = (f"Active gear on the nonlinear plant (`aircraft_ss.nonlinear.compare_nonlinear`): ISO 8608 class C at "
                f"{speed:g} m/s, {duration:g} s, seed {seed}, actuators saturating at "
                f"{limits.force / 1e3:g} kN with a {limits.lag * 1e3:g} ms lag; the linear prediction is the "
-               f"linear closed loop without limits; integrated by {', '.join(methods)} at 1 ms. Seat `a_w` after 2 s "
-               "settling" + (f" (not built on this model: {'; '.join(failed)})" if failed else "") + ":")
+               f"linear closed loop without limits; integrated by {', '.join(methods)} at 1 ms. Seat `a_w` "
+               "after 2 s settling" + (f" (not built on this model: {'; '.join(failed)})" if failed else "")
+               + (f". UNSTABLE with the actuator lag (the designs assume an ideal actuator; their "
+                  f"nonlinear figures are bounded by the saturation, not predictions): "
+                  f"{', '.join(unstable)}" if unstable else "") + ":")
     return {"caption": caption, "rows": rows}
 
 
