@@ -348,7 +348,7 @@ def _closed_loop_run(plant, design, profile, speed, duration, dt, limits, method
     if method in ("etdrk4", "waveform"):
         try:
             return _closed_loop_etd(plant, design, profile, V, T, dt, limits, method, engine)
-        except ValueError as exc:
+        except (ValueError, FloatingPointError) as exc:   # the integrators' "diverged" is the latter
             if grow < 0:
                 raise
             raise ValueError(f"design {design.name!r}: the run on the nonlinear plant diverged ("
