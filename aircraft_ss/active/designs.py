@@ -628,6 +628,7 @@ def search_design_plants(plant, band, build, kind: str, name: str, allow_unstabl
     >>> d.reduction is None     # a rigid model: the plant as it is, no search
     True
     """
+    allow_unstable = flag("allow_unstable", allow_unstable)
     dp, red = design_plant(plant, band)
     if red is None or not isinstance(band, str):
         return build(dp, red, allow_unstable)
