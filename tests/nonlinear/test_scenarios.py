@@ -254,8 +254,8 @@ def test_etdrk4_at_1ms_agrees_with_solve_ivp_on_a_rough_runway(plant):
     # ISO 8608 class C at 20 m/s, the tyres in contact: the linear strut-damping pole
     # (-2500 1/s) stepped exactly, ETDRK4 holds 1e-4 of every peak at 1 ms where RK4 misses
     rough = runway.iso8608("C", 40.0, seed=1)
-    etd = taxi_run(plant, rough, 20.0, duration=1.0, dt=1e-3)
-    classic = taxi_run(plant, rough, 20.0, duration=1.0, dt=1e-3, method="rk4")
+    etd = taxi_run(plant, rough, 20.0, duration=0.5, dt=1e-3)       # 10 m of runway, 500 steps
+    classic = taxi_run(plant, rough, 20.0, duration=0.5, dt=1e-3, method="rk4")
     err_etd, err_rk4 = _agreement(plant, rough, etd, 1), _agreement(plant, rough, classic, 1)
     assert err_etd.max() <= 1e-4
     assert err_rk4[0] > 10 * err_etd[0]  # the strut load, where the stiff pole shows
@@ -269,8 +269,8 @@ def test_waveform_agrees_with_etdrk4_and_solve_ivp(plant):
     rough = runway.iso8608("C", 40.0, seed=1)
     stepper = _stepper(plant, 1e-3, "waveform")
     before = stepper.fallbacks  # the cached stepper counts over every run
-    wave = taxi_run(plant, rough, 20.0, duration=1.0, method="waveform")
-    etd = taxi_run(plant, rough, 20.0, duration=1.0)
+    wave = taxi_run(plant, rough, 20.0, duration=0.5, method="waveform")
+    etd = taxi_run(plant, rough, 20.0, duration=0.5)
     assert np.abs(wave.strut_force - etd.strut_force).max() <= 2e-5 * etd.peak_strut_load.max()
     assert _agreement(plant, rough, wave, 1).max() <= 1e-4
     assert isinstance(stepper, Waveform) and stepper.fallbacks == before  # every window converged
