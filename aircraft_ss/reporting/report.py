@@ -704,6 +704,24 @@ def _run_section(k: int):
     return part, why, w.collected, time.perf_counter() - t0
 
 
+def _die_with_parent() -> None:
+    """A worker's start: it ends with the report's process (Linux), never computing for nobody.
+
+    ``prctl(PR_SET_PDEATHSIG, SIGTERM)`` makes the kernel stop the worker when
+    the process that forked it dies (a killed report); elsewhere nothing is done
+    and a worker ends when it finds the pipe to its parent closed.
+    """
+    import ctypes
+    import signal
+
+    try:
+        ctypes.CDLL(None, use_errno=True).prctl(1, int(signal.SIGTERM), 0, 0, 0)   # PR_SET_PDEATHSIG
+    except (OSError, AttributeError, TypeError):
+        return
+    if os.getppid() != _FORKED.get("parent"):      # the parent died before the call: end now
+        os._exit(1)
+
+
 def _workers(workers) -> int:
     """Worker processes for the sections: 1 (in this process) unless ``fork`` is available."""
     import multiprocessing
@@ -731,7 +749,7 @@ def _run_sections(w: _Writer, workers: int, progress) -> dict:
             how = f"left out: {result[1]}" if result[1] is not None else f"{result[3]:.1f} s"
             progress(f"[{k + 1}/{n}] {_section_name(SECTIONS[k])} ({how})")
 
-    _FORKED.update(subject=w.subject, dt=w.dt, band=w.band,
+    _FORKED.update(subject=w.subject, dt=w.dt, band=w.band, parent=os.getpid(),
                    threads=None if workers == 1 else max(1, (os.cpu_count() or 1) // workers))
     done = {}
     try:
@@ -745,7 +763,8 @@ def _run_sections(w: _Writer, workers: int, progress) -> dict:
 
         rank = {name: i for i, name in enumerate(_LONGEST_FIRST)}
         order = sorted(range(n), key=lambda k: rank.get(SECTIONS[k].__name__.removeprefix("_section_"), -1))
-        with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("fork")) as pool:
+        with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("fork"),
+                                 initializer=_die_with_parent) as pool:
             futures = {pool.submit(_run_section, k): k for k in order}
             failed = None
             for future in as_completed(futures):

@@ -8,6 +8,7 @@ import signal
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 import pytest
 
@@ -120,6 +121,20 @@ def test_manifest_lists_each_file_before_it_exists(tmp_path):
     assert sorted(p.name for p in out.iterdir()) == sorted([MANIFEST, "table2.md"])  # no temp left
 
 
+def _processes_with(text):
+    """Pids of the running processes whose command line holds ``text`` (Linux /proc; none elsewhere)."""
+    found = []
+    for entry in Path("/proc").glob("[0-9]*") if Path("/proc/self/cmdline").exists() else ():
+        try:
+            cmd = (entry / "cmdline").read_bytes().replace(b"\0", b" ").decode(errors="replace")
+            state = (entry / "stat").read_text().split(") ", 1)[1][:1]
+        except OSError:
+            continue
+        if text in cmd and state != "Z":
+            found.append(int(entry.name))
+    return found
+
+
 @pytest.mark.parametrize("sig", [signal.SIGKILL, signal.SIGTERM])
 def test_a_killed_report_run_can_be_rerun(tmp_path, sentinel, monkeypatch, sig):
     out = tmp_path / "out"
@@ -139,6 +154,12 @@ def test_a_killed_report_run_can_be_rerun(tmp_path, sentinel, monkeypatch, sig):
     finally:
         if proc.poll() is None:
             proc.kill()
+    # no worker of the killed report lives on (forked with its command line, they die with it:
+    # a section takes seconds, so a worker left to finish its own would still be found here)
+    deadline = time.monotonic() + 1.0
+    while time.monotonic() < deadline and _processes_with(str(out)):
+        time.sleep(0.05)
+    assert not _processes_with(str(out)), "a worker of the killed report is still running"
     manifest = json.loads((out / MANIFEST).read_text())
     assert manifest["complete"] is False
     real = {p.name for p in out.iterdir() if not p.name.endswith(".tmp")}
