@@ -303,7 +303,11 @@ def target_cases(quick):
              Case("help", "`aircraft-ss --help`, a fresh process", "`aircraft-ss --help`", "target",
                   _command("--help"), None, limit_s=0.3)]
     if not quick:   # the whole report: 10-20 s a round
+        import atexit
+        import shutil
+
         out = Path(tempfile.mkdtemp(prefix="aircraft_ss_bench_report_"))
+        atexit.register(shutil.rmtree, out, ignore_errors=True)     # the report's files are this run's own
         _command("report", "--quiet", "--out", str(out))()       # numba's cache and the files in place
         cases.append(Case("report", "the paper-reproduction report, every section, a fresh process",
                           "`aircraft-ss report`", "target", _command("report", "--quiet", "--out", str(out)),
@@ -321,9 +325,11 @@ def target_cases(quick):
                       "`runway_response`", "target", lambda: runway_response(profile, model, speeds), None,
                       limit_s=5.0 * scale))
     if not quick:   # the nonlinear gear at the same speeds on a pool of 2 processes, warmed (numba compiled)
+        import atexit
         from concurrent.futures import ProcessPoolExecutor
 
         pool = ProcessPoolExecutor(2)
+        atexit.register(pool.shutdown)
         list(pool.map(_warm_worker, range(2)))
         cases.append(Case("roughness_nonlinear", f"nonlinear response to that runway at {speeds.size} speeds, "
                           "a pool of 2 processes", "`runway_response(nonlinear=True)`", "target",

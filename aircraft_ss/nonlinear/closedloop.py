@@ -296,7 +296,7 @@ def closed_loop_run(plant: GroundPlant, design, profile, speed, duration, dt=1e-
     return result
 
 
-#: Closed loops whose step matrices a plant keeps (the last ones used), so that runs of one design repeat
+#: Closed loops whose step matrices a plant keeps (the most recently used), so that runs of one design repeat
 #: none of the matrix exponentials (0.65 s of a 5 s LQG run).
 _LOOP_CACHE = 8
 
@@ -311,9 +311,11 @@ def _loop_stepper(plant, method, dt, J, Jr, Jd, BN):
                                      for a in (J, Jr, Jd, BN))).hexdigest()
     cache = plant.__dict__.setdefault("_loop_steppers", {})
     key = (method, float(dt), digest)
-    if key not in cache:
+    if key in cache:
+        cache[key] = cache.pop(key)            # the most recently used last
+    else:
         while len(cache) >= _LOOP_CACHE:
-            cache.pop(next(iter(cache)))
+            cache.pop(next(iter(cache)))       # the least recently used first
         cache[key] = (Waveform if method == "waveform" else ETDRK4)(J, Jr, Jd, dt, BN)
     return cache[key]
 

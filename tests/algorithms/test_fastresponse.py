@@ -653,8 +653,9 @@ def test_frequency_response_on_the_flexible_plant_meets_its_documented_exception
     assert (np.abs(theirs - ref).max(axis=-1) / scale).max() < 2e-9
 
 
-def test_forced_response_holds_its_arrays_without_copying_them_and_equals_control_layout(mech, mech_run):
-    """The result is python-control's object, shaped as it shapes it; outputs and states not copied twice."""
+def test_forced_response_result_is_laid_out_as_control_and_does_not_alias_the_inputs(mech, mech_run):
+    """The result built around its own arrays is python-control's object, shaped as it shapes it,
+    and its inputs are a copy of the caller's array (the outputs' values are checked elsewhere)."""
     sys_, (T, U) = mech, mech_run[:2]
     ours = modal_forced_response(sys_, T, U, return_x=True)
     theirs = control.forced_response(sys_, T, U, return_x=True)

@@ -134,6 +134,7 @@ def test_a_closed_loop_that_leaves_the_gear_model_says_so_or_raises_when_strict(
 def test_a_second_run_of_a_design_reuses_its_step_matrices_and_gives_the_same_run(plant, lqr):
     from aircraft_ss.nonlinear import closedloop
 
+    plant.__dict__.pop("_loop_steppers", None)      # the module's plant: other tests' loops left out
     bump = runway.one_minus_cosine(0.02, 5.0, total_length=20.0)
     first = closed_loop_run(plant, lqr, bump, 20.0, 0.3, method="etdrk4", engine="numpy")
     kept = dict(plant.__dict__["_loop_steppers"])
