@@ -33,7 +33,8 @@ from ..results import Result
 from .plant import ActivePlant, _higher_cuts, active_plant, design_plant, gear_mounts
 
 __all__ = ['closed_loop_design', 'ActiveDesign', 'UnstableDesignError', 'UnstableDesignWarning', 'passive_design',
-           'skyhook_design', 'as_design', 'search_design_plants']
+           'skyhook_design', 'as_design', 'search_design_plants', 'actuator_loop_growth',
+           'with_actuator_choice']
 
 
 
@@ -85,6 +86,11 @@ class ActiveDesign(Result):
         (:func:`aircraft_ss.active.plant.design_plant`; a beam fuselage's
         element modes). ``closed_loop`` is always closed around the full
         ``plant``. None: designed on ``plant`` itself.
+    actuator : aircraft_ss.active.implementation.Actuator or None
+        The actuator the controller was designed with (its output is then the
+        command to that actuator, and ``closed_loop`` has the actuator
+        between each command and its gear force, states ``"<u>_act<i>"``);
+        None: designed for an ideal force source (command = force).
     """
 
     name: str
@@ -96,6 +102,7 @@ class ActiveDesign(Result):
     estimator_gain: np.ndarray | None = None
     parameters: dict = field(default_factory=dict)
     reduction: object = None
+    actuator: object = None
 
     @property
     def dt(self):
@@ -154,6 +161,31 @@ class ActiveDesign(Result):
             return self.plant.system
         return _with_state_outputs(self.plant)
 
+    def loop_plant(self) -> control.StateSpace:
+        """The plant of ``closed_loop``: :meth:`measured_plant` after the design's actuator, if any.
+
+        Returns
+        -------
+        control.StateSpace
+            :meth:`measured_plant` itself for a design with an ideal force
+            source (``actuator`` None); else that plant with ``actuator``
+            between each command and its force
+            (:func:`aircraft_ss.active.implementation.actuated_system`).
+
+        Examples
+        --------
+        >>> from aircraft_ss import paper_model
+        >>> d = skyhook_design(paper_model())
+        >>> d.loop_plant() is d.plant.system
+        True
+        """
+        sysplant = self.measured_plant()
+        if self.actuator is None:
+            return sysplant
+        from .implementation import actuated_system
+
+        return actuated_system(sysplant, self.plant.controls, self.actuator)
+
     def with_controller(self, name: str, controller: control.StateSpace, *, parameters=None,
                         argument: str = "controller", allow_unstable: bool = False):
         """The same design with another controller (a reduced, sampled or renamed one).
@@ -189,7 +221,8 @@ class ActiveDesign(Result):
                                   argument=argument, allow_unstable=allow_unstable,
                                   estimator_gain=self.estimator_gain,
                                   parameters=dict(self.parameters, **(parameters or {})),
-                                  sysplant=self.measured_plant(), reduction=self.reduction)
+                                  sysplant=self.measured_plant(), reduction=self.reduction,
+                                  actuator=self.actuator)
 
     def feedback_form(self):
         """The plant and ``-K`` for python-control's ``control.feedback`` (negative feedback).
@@ -272,6 +305,11 @@ class ActiveDesign(Result):
                 f"{p[0].real:.3g}{p[0].imag:+.3g}j rad/s, least damping ratio {zeta.min():.3f}"
                 + (f"\n  designed on the plant with {self.reduction.text()}; closed around the "
                    f"full plant" if self.reduction is not None else "")
+                + (f"\n  designed with its actuator (order {self.actuator.order}, "
+                   f"{self.actuator.bandwidth_hz:.4g} Hz), in the closed loop"
+                   + (": the design for an ideal force source is unstable with it"
+                      if self.parameters.get("actuator_auto") else "")
+                   if self.actuator is not None else "")
                 + (f"\n  {params}" if params else ""))
 
 
@@ -317,11 +355,17 @@ def _check_names(plant: ActivePlant, controller, sysplant) -> None:
 
 
 def _finish(name, kind, plant, controller, gain, argument, allow_unstable,
-            estimator_gain=None, parameters=None, sysplant=None, reduction=None) -> ActiveDesign:
+            estimator_gain=None, parameters=None, sysplant=None, reduction=None,
+            actuator=None) -> ActiveDesign:
     _check_names(plant, controller, sysplant)
+    if actuator is not None:
+        from .implementation import actuated_system
+
+        sysplant = actuated_system(plant.system if sysplant is None else sysplant, plant.controls,
+                                   actuator)
     cl = _close_loop(plant, controller, sysplant)
     design = ActiveDesign(name, kind, plant, controller, cl, np.asarray(gain, dtype=float),
-                          estimator_gain, dict(parameters or {}), reduction)
+                          estimator_gain, dict(parameters or {}), reduction, actuator)
     p = design.poles()
     if not _stable(p, design.dt):
         if design.dt:
@@ -333,6 +377,8 @@ def _finish(name, kind, plant, controller, gain, argument, allow_unstable,
             where = "poles with Re >= 0: " + ", ".join(
                 f"{z.real:.4g}{z.imag:+.4g}j" for z in bad[:6]) + " rad/s"
         msg = f"{argument}: the closed loop of {kind} design {name!r} is unstable; {where}"
+        if actuator is not None:
+            msg += f" (with its actuator of {actuator.bandwidth_hz:.4g} Hz)"
         if reduction is not None:
             msg += (f" (closed around the full plant; designed on the plant with "
                     f"{reduction.text()})")
@@ -344,7 +390,7 @@ def _finish(name, kind, plant, controller, gain, argument, allow_unstable,
 
 def closed_loop_design(name: str, kind: str, plant, controller, gain, *, argument: str = "gain",
                        allow_unstable: bool = False, estimator_gain=None, parameters=None,
-                       sysplant=None, reduction=None) -> ActiveDesign:
+                       sysplant=None, reduction=None, actuator=None) -> ActiveDesign:
     """Close a controller around the active plant and check the loop.
 
     The step every design of this module ends with; designs built elsewhere
@@ -377,6 +423,10 @@ def closed_loop_design(name: str, kind: str, plant, controller, gain, *, argumen
         The residualisation of ``plant.system`` the controller was designed
         on (:func:`aircraft_ss.active.plant.design_plant`), kept on the design
         as ``reduction``; the loop is still closed around ``plant``.
+    actuator : aircraft_ss.active.implementation.Actuator, optional
+        The actuator the controller was designed with: the loop is closed
+        with it between each command and its force, and it is kept on the
+        design as ``actuator``.
 
     Returns
     -------
@@ -388,8 +438,13 @@ def closed_loop_design(name: str, kind: str, plant, controller, gain, *, argumen
         If the closed loop has a pole with Re >= 0 and not ``allow_unstable``.
     """
     allow_unstable = flag("allow_unstable", allow_unstable)
+    if actuator is not None:
+        from .implementation import Actuator
+
+        if not isinstance(actuator, Actuator):
+            raise TypeError(f"actuator: expected an Actuator or None, got {type(actuator).__name__}")
     return _finish(identifier("name", name), kind, plant, controller, gain, argument, allow_unstable,
-                   estimator_gain, parameters, sysplant, reduction)
+                   estimator_gain, parameters, sysplant, reduction, actuator)
 
 
 def as_design(design, model=None, *, name: str | None = None) -> ActiveDesign:
@@ -572,6 +627,117 @@ def skyhook_design(model, c_sky: float = 1e5, name: str = "skyhook",
                    parameters={"c_sky": c_sky})
 
 
+def actuator_loop_growth(design, actuator) -> float:
+    r"""Largest real part (1/s) of a continuous design's loop with an actuator it may not know.
+
+    Parameters
+    ----------
+    design : ActiveDesign or RobustDesign
+        A continuous design (``design.dt`` None), or an H2/H-infinity design
+        on a model (:func:`as_design`).
+    actuator : aircraft_ss.active.implementation.Actuator
+        The actuator between each command and its gear force on the aircraft.
+
+    Returns
+    -------
+    float
+        The largest real part of the eigenvalues (1/s) of the loop of the
+        design's controller around :meth:`ActiveDesign.measured_plant` (the
+        plant with an ideal force source) after ``actuator``
+        (:func:`aircraft_ss.active.implementation.actuated_system`): negative
+        for a loop that actuator leaves stable, whatever actuator the design
+        assumed.
+
+    Raises
+    ------
+    ValueError
+        For a sampled-data design.
+
+    Examples
+    --------
+    >>> from aircraft_ss import paper_model
+    >>> from aircraft_ss.active.implementation import Actuator
+    >>> bool(actuator_loop_growth(skyhook_design(paper_model()), Actuator()) < 0)
+    True
+    """
+    from .implementation import Actuator, actuated_system
+
+    if not isinstance(actuator, Actuator):
+        raise TypeError(f"actuator: expected an Actuator, got {type(actuator).__name__}")
+    design = as_design(design)
+    if design.dt:
+        raise ValueError(f"design {design.name!r}: a sampled-data design (dt = {design.dt:g} s); "
+                         "this is the continuous loop's check")
+    k = design.controller
+    s = actuated_system(design.measured_plant(), design.plant.controls, actuator)
+    ui = [s.input_labels.index(u) for u in k.output_labels]
+    yi = [s.output_labels.index(y) for y in k.input_labels]
+    A, B, C = (np.asarray(m, dtype=float) for m in (s.A, s.B, s.C))
+    Ak, Bk, Ck, Dk = (np.asarray(m, dtype=float) for m in (k.A, k.B, k.C, k.D))
+    Bu, Cy = B[:, ui], C[yi]                  # D = 0 on the commands: the actuator is strictly proper
+    Acl = np.block([[A + Bu @ Dk @ Cy, Bu @ Ck], [Bk @ Cy, Ak]])
+    return float(np.linalg.eigvals(Acl).real.max())
+
+
+def with_actuator_choice(build, actuator, allow_unstable: bool = False):
+    """A design for an ideal force source, or with the actuator: the ``actuator`` argument of every design.
+
+    Parameters
+    ----------
+    build : callable
+        ``build(actuator, allow_unstable) -> ActiveDesign``: the design with
+        that actuator (None: an ideal force source).
+    actuator : None, "auto" or Actuator
+        See :func:`aircraft_ss.active.implementation.design_actuator`.
+        ``"auto"``: the design for an ideal force source when its loop is
+        stable both as it is and with the default
+        :class:`~aircraft_ss.active.implementation.Actuator` (the 10 ms lag
+        of :class:`~aircraft_ss.nonlinear.closedloop.ActuatorLimits`);
+        otherwise the design with that actuator, when its loop is stable.
+    allow_unstable : bool, optional
+        Passed to ``build`` for the design returned.
+
+    Returns
+    -------
+    ActiveDesign
+        With ``actuator`` set when designed with one, and
+        ``parameters["actuator_auto"]`` True when ``"auto"`` chose it;
+        ``parameters["default_actuator_unstable"]`` True for a design for an
+        ideal force source returned because no stable design with the
+        actuator was found (its loop is unstable with the default actuator).
+
+    Examples
+    --------
+    >>> from aircraft_ss import paper_model
+    >>> p = active_plant(paper_model())
+    >>> d = with_actuator_choice(lambda act, au: skyhook_design(p), "auto")
+    >>> d.actuator is None      # the skyhook is stable with the 10 ms lag
+    True
+    """
+    from .implementation import Actuator, design_actuator
+
+    actuator = design_actuator(actuator)
+    allow_unstable = flag("allow_unstable", allow_unstable)
+    if actuator != "auto":
+        return build(actuator, allow_unstable)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", UnstableDesignWarning)
+        ideal = build(None, True)
+        if ideal.stable and (ideal.dt or actuator_loop_growth(ideal, Actuator()) < 0):
+            return ideal
+        try:
+            real = build(Actuator(), True)
+        except (ValueError, np.linalg.LinAlgError):
+            real = None
+    if real is not None and real.stable:
+        real.parameters["actuator_auto"] = True
+        return real
+    if ideal.stable:
+        ideal.parameters["default_actuator_unstable"] = True
+        return ideal
+    return build(None, allow_unstable)
+
+
 def _with_state_outputs(plant: ActivePlant) -> control.StateSpace:
     """The plant with extra outputs ``"state_<state>"`` equal to its states."""
     s = plant.system
@@ -632,7 +798,7 @@ def search_design_plants(plant, band, build, kind: str, name: str, allow_unstabl
     dp, red = design_plant(plant, band)
     if red is None or not isinstance(band, str):
         return build(dp, red, allow_unstable)
-    tries, first = [], None
+    tries, first, fallback = [], None, None
     for cut in [red.f_max] + _higher_cuts(plant, red):
         if cut != red.f_max:
             dp, red = design_plant(plant, cut) if cut is not None else (plant, None)
@@ -644,12 +810,19 @@ def search_design_plants(plant, band, build, kind: str, name: str, allow_unstabl
         except (ValueError, np.linalg.LinAlgError) as exc:
             tries.append(f"on {where}: {' '.join(str(exc).split())[:160]}")
             continue
+        if d.stable and d.parameters.get("default_actuator_unstable"):
+            fallback = fallback or d              # stable, but not with the actuator: look on
+            tries.append(f"on {where}: stable, but unstable with the default actuator")
+            continue
         if d.stable:
             d.parameters["design_tries"] = len(tries) + 1
             return d
         first = first or d
         worst = d.poles()[np.argmax(d.poles().real)]
         tries.append(f"on {where}: unstable on the full plant (pole {worst.real:.3g}{worst.imag:+.4g}j rad/s)")
+    if fallback is not None:
+        fallback.parameters["design_tries"] = len(tries)
+        return fallback
     msg = (f"{kind} design {name!r}: no design plant gives a closed loop stable on the full plant "
            f"(the residualised modes are destabilised by the controller, or the Riccati equations on "
            f"the full plant fail): " + "; ".join(tries))

@@ -24,7 +24,8 @@ from .._checks import number, positive
 from ..algorithms.synthesis import GeneralizedPlant, balance
 from ..excitation.inputs import pade_delay
 
-__all__ = ["Actuator", "Rolloff", "Load", "with_implementation"]
+__all__ = ["Actuator", "Rolloff", "Load", "with_implementation", "actuated_system", "lag_actuator",
+           "design_actuator"]
 
 
 @dataclass(frozen=True)
@@ -98,6 +99,126 @@ class Actuator:
             return np.array([[-w]]), np.array([[w]]), np.array([[1.0]]), np.zeros((1, 1))
         return (np.array([[0.0, 1.0], [-w * w, -2 * self.damping * w]]), np.array([[0.0], [w * w]]),
                 np.array([[1.0, 0.0]]), np.zeros((1, 1)))
+
+
+def lag_actuator(lag: float) -> Actuator:
+    """The first-order actuator of a lag: ``Actuator(bandwidth_hz=1 / (2 pi lag))``.
+
+    Parameters
+    ----------
+    lag : float
+        Time constant (s), > 0 (the ``lag`` of
+        :class:`aircraft_ss.nonlinear.closedloop.ActuatorLimits`).
+
+    Returns
+    -------
+    Actuator
+
+    Examples
+    --------
+    >>> lag_actuator(0.01) == Actuator()
+    True
+    """
+    return Actuator(bandwidth_hz=1.0 / (2 * math.pi * positive("lag", lag, "s")))
+
+
+def design_actuator(actuator):
+    """Check a design's ``actuator`` argument: None, ``"auto"`` or an :class:`Actuator`.
+
+    Parameters
+    ----------
+    actuator : None, "auto" or Actuator
+        None designs for an ideal force source (the command is the force);
+        ``"auto"`` does so unless that design's loop is unstable with the
+        default :class:`Actuator` (the 10 ms lag of the nonlinear closed
+        loop), and then designs with it; an :class:`Actuator` designs with it.
+
+    Returns
+    -------
+    None, "auto" or Actuator
+
+    Raises
+    ------
+    TypeError, ValueError
+        For anything else (the message names the argument).
+
+    Examples
+    --------
+    >>> design_actuator("auto"), design_actuator(None)
+    ('auto', None)
+    """
+    if actuator is None or isinstance(actuator, Actuator):
+        return actuator
+    if isinstance(actuator, str):
+        if actuator == "auto":
+            return actuator
+        raise ValueError(f"actuator: must be None, 'auto' or an Actuator, got {actuator!r}")
+    raise TypeError(f"actuator: expected None, 'auto' or an Actuator, got {type(actuator).__name__}")
+
+
+def actuated_system(system, controls, actuator: Actuator):
+    r"""A plant with an actuator between each command and its force: ``system`` after ``actuator``.
+
+    Parameters
+    ----------
+    system : control.StateSpace
+        A continuous plant whose inputs include ``controls`` (forces, N).
+    controls : sequence of str
+        The inputs that become commands (N).
+    actuator : Actuator
+        The actuator of each control (strictly proper).
+
+    Returns
+    -------
+    control.StateSpace
+        Same inputs and outputs, by name: each control input is now the
+        command, the force the plant receives is the actuator's output
+        (extra states ``"<u>_act<i>"``, N for the first, after the plant's).
+
+    Notes
+    -----
+    With the plant :math:`\dot x = A x + B_r r + B_u f`,
+    :math:`y = C x + D_r r + D_u f` and per control the actuator
+    :math:`\dot q = A_a q + B_a u`, :math:`f = C_a q`:
+
+    .. math::
+
+        \begin{bmatrix}\dot x \\ \dot q\end{bmatrix} =
+        \begin{bmatrix} A & B_u C_q \\ 0 & A_q \end{bmatrix}
+        \begin{bmatrix} x \\ q\end{bmatrix} +
+        \begin{bmatrix} B_r \\ 0 \end{bmatrix} r +
+        \begin{bmatrix} 0 \\ B_q \end{bmatrix} u,\quad
+        y = [C\;\; D_u C_q] \begin{bmatrix} x \\ q\end{bmatrix} + D_r r.
+
+    Examples
+    --------
+    >>> from aircraft_ss import paper_model
+    >>> from aircraft_ss.active import active_plant
+    >>> p = active_plant(paper_model())
+    >>> s = actuated_system(p.system, p.controls, Actuator())
+    >>> s.nstates, s.state_labels[-1], s.input_labels == p.system.input_labels
+    (25, 'u_r_act0', True)
+    """
+    if not isinstance(actuator, Actuator):
+        raise TypeError(f"actuator: expected an Actuator, got {type(actuator).__name__}")
+    Aa, Ba, Ca, Da = actuator.system()
+    if np.any(Da):
+        raise ValueError("actuator: must be strictly proper")
+    A, B, C, D = (np.asarray(m, dtype=float) for m in (system.A, system.B, system.C, system.D))
+    ui = [system.input_labels.index(u) for u in controls]
+    nu, na, n = len(ui), Aa.shape[0], A.shape[0]
+    Aq, Bq, Cq = (np.kron(np.eye(nu), M) for M in (Aa, Ba, Ca))
+    nq = Aq.shape[0]
+    An = np.block([[A, B[:, ui] @ Cq], [np.zeros((nq, n)), Aq]])
+    Bn = np.vstack([B, np.zeros((nq, B.shape[1]))])
+    Bn[:n, ui] = 0.0
+    Bn[n:, ui] = Bq
+    Cn = np.hstack([C, D[:, ui] @ Cq])
+    Dn = D.copy()
+    Dn[:, ui] = 0.0
+    states = list(system.state_labels) + [f"{u}_act{i}" for u in controls for i in range(na)]
+    return control.ss(An, Bn, Cn, Dn, states=states, inputs=list(system.input_labels),
+                      outputs=list(system.output_labels), name=system.name)
 
 
 @dataclass(frozen=True)
@@ -351,7 +472,8 @@ def with_implementation(G: GeneralizedPlant, actuator, rolloff, delay, delay_ord
     params = dict(G.parameters, delay=delay, delay_order=int(delay_order))
     if actuator is not None:
         params.update(actuator_bandwidth_hz=actuator.bandwidth_hz, actuator_order=actuator.order,
-                      force_limit=actuator.force_limit, rate_limit=actuator.rate_limit)
+                      force_limit=actuator.force_limit, rate_limit=actuator.rate_limit,
+                      actuator_model=actuator, actuator_choice=actuator)
     if rolloff is not None:
         params.update(rolloff_corner_hz=rolloff.corner_hz, rolloff_ratio=rolloff.ratio,
                       rolloff_reference=rolloff.reference)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
@@ -15,7 +16,8 @@ from ..algorithms import riccati as _solvers
 from ..excitation.profiles import ISO8608_BAND, ISO8608_N0
 from ..model.statespace import output_groups
 from ..results import Result
-from .designs import _as_plant, _finish, _with_state_outputs, search_design_plants
+from .designs import _as_plant, _finish, _with_state_outputs, search_design_plants, with_actuator_choice
+from .implementation import actuated_system, design_actuator
 from .plant import ActivePlant, sensor_kind
 from .runs import roughness_level
 from .weights import inverse_unit, weight_terms
@@ -23,7 +25,8 @@ from .weights import inverse_unit, weight_terms
 if TYPE_CHECKING:
     from .designs import ActiveDesign
 
-__all__ = ['LQRCost', 'DEFAULT_WEIGHTS', 'lqr_cost', 'lqr_design', 'lqg_design', 'legacy_weights']
+__all__ = ['LQRCost', 'DEFAULT_WEIGHTS', 'lqr_cost', 'lqr_design', 'lqg_design', 'legacy_weights',
+           'actuated_plant']
 
 
 #: Default weights of the LQR cost (:func:`lqr_cost`), per signal in the inverse
@@ -262,7 +265,7 @@ def _check_gain(gain, plant: ActivePlant) -> np.ndarray:
 
 
 def lqr_design(model, *, weights=None, gain=None, name: str = "lqr", allow_unstable: bool = False,
-               occupant: str | None = None, **legacy: float) -> ActiveDesign:
+               occupant: str | None = None, actuator="auto", **legacy: float) -> ActiveDesign:
     r"""Full-state LQR on the ride-comfort cost of :func:`lqr_cost`.
 
     Parameters
@@ -282,6 +285,16 @@ def lqr_design(model, *, weights=None, gain=None, name: str = "lqr", allow_unsta
         Warn instead of raising :class:`UnstableDesignError`.
     occupant : str, optional
         The occupant of the ``seat`` and ``head`` weights (see :func:`lqr_cost`).
+    actuator : "auto", None or Actuator, optional
+        The actuator between each command and its gear force
+        (:class:`aircraft_ss.active.implementation.Actuator`). None designs
+        for an ideal force source; an Actuator designs with it (the ``force``
+        weight then acts on the command); ``"auto"`` (default) designs for an
+        ideal force source unless that loop is unstable with the default
+        Actuator (the 10 ms lag of the nonlinear closed loop, which makes a
+        beam fuselage's lightly damped modes unstable under some designs),
+        and then with it (:func:`~aircraft_ss.active.designs.with_actuator_choice`).
+        With a user ``gain``, ``"auto"`` means None.
     **legacy : float
         Deprecated weights on squares (see :func:`lqr_cost`).
 
@@ -290,7 +303,11 @@ def lqr_design(model, *, weights=None, gain=None, name: str = "lqr", allow_unsta
     ActiveDesign
         Static controller ``u = -K X`` from the plant states (outputs
         ``"state_<state>"`` of the plant, an idealisation: full state
-        measurement), ``parameters`` holds the weights.
+        measurement), ``parameters`` holds the weights. Designed with an
+        actuator, ``K = [K_x, K_q]`` is the LQR gain on the plant and
+        actuator states, and the controller computes the actuator states
+        from its own commands (a model of the actuator, states
+        ``"xhat_<u>_act<i>"``): ``u = -K_x X - K_q \hat q``.
 
     Raises
     ------
@@ -319,14 +336,64 @@ def lqr_design(model, *, weights=None, gain=None, name: str = "lqr", allow_unsta
     allow_unstable = flag("allow_unstable", allow_unstable)
     plant = _as_plant(model)
     identifier("name", name)
-    cost = _cost(plant, weights, strict, occupant)
-    K = _lqr_gain(plant, cost) if gain is None else _check_gain(gain, plant)
+    actuator = design_actuator(actuator)
+    if gain is not None and actuator == "auto":
+        actuator = None
     sysplant = _with_state_outputs(plant)
-    ctrl = control.ss(np.zeros((0, 0)), np.zeros((0, K.shape[1])), np.zeros((K.shape[0], 0)), -K,
-                      inputs=[f"state_{x}" for x in plant.system.state_labels],
-                      outputs=list(plant.controls), name=name)
-    return _finish(name, "lqr", plant, ctrl, K, "gain", allow_unstable,
-                   parameters=dict(cost.weights, user_gain=gain is not None), sysplant=sysplant)
+    inputs = [f"state_{x}" for x in plant.system.state_labels]
+
+    def build(act, allow_unstable):
+        dp = plant if act is None else actuated_plant(plant, act)
+        cost = _cost(dp, weights, strict, occupant)
+        K = _lqr_gain(dp, cost) if gain is None else _check_gain(gain, dp)
+        params = dict(cost.weights, user_gain=gain is not None)
+        if act is None:
+            ctrl = control.ss(np.zeros((0, 0)), np.zeros((0, K.shape[1])), np.zeros((K.shape[0], 0)),
+                              -K, inputs=inputs, outputs=list(plant.controls), name=name)
+        else:
+            ctrl = _with_actuator_model(K, dp, plant, inputs, name)
+            params.update(actuator_bandwidth_hz=act.bandwidth_hz)
+        return _finish(name, "lqr", plant, ctrl, K, "gain", allow_unstable, parameters=params,
+                       sysplant=sysplant, actuator=act)
+
+    return with_actuator_choice(build, actuator, allow_unstable)
+
+
+def actuated_plant(plant: ActivePlant, actuator) -> ActivePlant:
+    """The active plant with an actuator between each command and its gear force.
+
+    Parameters
+    ----------
+    plant : ActivePlant
+    actuator : aircraft_ss.active.implementation.Actuator
+
+    Returns
+    -------
+    ActivePlant
+        Same model and signals; ``system`` is
+        :func:`aircraft_ss.active.implementation.actuated_system` of the
+        plant's (the controls are the commands, N).
+
+    Examples
+    --------
+    >>> from aircraft_ss import paper_model
+    >>> from aircraft_ss.active import active_plant
+    >>> from aircraft_ss.active.implementation import Actuator
+    >>> actuated_plant(active_plant(paper_model()), Actuator()).system.nstates
+    25
+    """
+    return dataclasses.replace(plant, system=actuated_system(plant.system, plant.controls, actuator))
+
+
+def _with_actuator_model(K, dp: ActivePlant, plant: ActivePlant, inputs, name):
+    """The controller ``u = -K_x X - K_q q``, ``q`` from a model of the actuator driven by ``u``."""
+    n = plant.system.nstates
+    A, B = np.asarray(dp.system.A), np.asarray(dp.system.B)
+    ui = [dp.system.input_labels.index(u) for u in dp.controls]
+    Aq, Bq = A[n:, n:], B[n:][:, ui]
+    Kx, Kq = K[:, :n], K[:, n:]
+    return control.ss(Aq - Bq @ Kq, -Bq @ Kx, -Kq, -Kx, inputs=inputs, outputs=list(plant.controls),
+                      states=[f"xhat_{q}" for q in dp.system.state_labels[n:]], name=name)
 
 
 def _lqr_gain(plant: ActivePlant, cost: LQRCost) -> np.ndarray:
@@ -359,7 +426,7 @@ def _lqr_gain(plant: ActivePlant, cost: LQRCost) -> np.ndarray:
 def lqg_design(model, *, gain=None, speed: float = 10.0, roughness_class: float | str = "C",
                acc_noise: float = 1e-3, rate_noise: float = 1e-4, stroke_noise: float = 1e-5,
                name: str = "lqg", allow_unstable: bool = False, occupant: str | None = None,
-               weights=None, band="auto", **legacy: float) -> ActiveDesign:
+               weights=None, band="auto", actuator="auto", **legacy: float) -> ActiveDesign:
     r"""LQG: the LQR of :func:`lqr_design` on a Kalman estimate from the sensors.
 
     Parameters
@@ -400,6 +467,11 @@ def lqg_design(model, *, gain=None, speed: float = 10.0, roughness_class: float 
         the design's ``reduction``; a rigid model is used as it is. A float
         residualises the modes above it (Hz); None designs on the full plant.
         The loop is always closed, and its stability checked, on the full plant.
+    actuator : "auto", None or Actuator, optional
+        As for :func:`lqr_design`: designed with an actuator, the Kalman
+        filter also estimates the actuator states (``"xhat_<u>_act<i>"``),
+        and the controller's outputs are the commands. ``"auto"`` is tried
+        on each design plant of the ``band`` search.
 
     Returns
     -------
@@ -476,8 +548,17 @@ def lqg_design(model, *, gain=None, speed: float = 10.0, roughness_class: float 
                              ("stroke_noise", stroke_noise, "m/sqrt(Hz)")):
         noise[arg.split("_")[0]] = positive(arg, value, unit)
     full = plant
+    actuator = design_actuator(actuator)
+    if gain is not None and actuator == "auto":
+        actuator = None
 
-    def build(plant, red, allow_unstable):
+    def build(dp, red, allow_unstable):
+        return with_actuator_choice(lambda act, au: build_with(dp, red, act, au), actuator,
+                                    allow_unstable)
+
+    def build_with(plant, red, act, allow_unstable):
+        if act is not None:
+            plant = actuated_plant(plant, act)
         cost = _cost(plant, weights, strict, occupant)
         K = _lqr_gain(plant, cost) if gain is None else _check_gain(gain, plant)
         cost_w = cost.weights
@@ -518,7 +599,9 @@ def lqg_design(model, *, gain=None, speed: float = 10.0, roughness_class: float 
                       shaping_pole=a, runway_intensity=q, user_gain=gain is not None)
         if red is not None:
             params.update(design_band_hz=red.f_max, design_error=red.judged_error)
+        if act is not None:
+            params.update(actuator_bandwidth_hz=act.bandwidth_hz)
         return _finish(name, "lqg", full, ctrl, K, "gain", allow_unstable, estimator_gain=L,
-                       parameters=params, reduction=red)
+                       parameters=params, reduction=red, actuator=act)
 
     return search_design_plants(full, band, build, "lqg", name, allow_unstable)

@@ -17,6 +17,7 @@ from .._deprecation import legacy_keyword
 from ..algorithms.synthesis import (
     GammaNotReachedError,
     GeneralizedPlant,
+    RankConditionError,
     abcd,
     as_generalized,
     balance,
@@ -34,6 +35,7 @@ from ..excitation.profiles import ISO8608_BAND, ISO8608_N0
 from ..model.statespace import output_groups
 from ..results import Result
 from .designs import UnstableDesignError, closed_loop_design
+from .implementation import Actuator, Rolloff, design_actuator
 from .plant import ActivePlant, _higher_cuts, active_plant, design_plant, sensor_kind
 from .runs import roughness_level
 from .weights import weight_terms
@@ -86,7 +88,7 @@ def generalized_plant(model, weights=None, *, speed: float = 10.0,
                       roughness_class: float | str = "C", pade_order: int = 10,
                       sensors: str | Sequence[str] = "realistic", acc_noise: float = 1e-3,
                       rate_noise: float = 1e-4, stroke_noise: float = 1e-5,
-                      name: str = "P", occupant: str | None = None, actuator=None,
+                      name: str = "P", occupant: str | None = None, actuator="auto",
                       rolloff=None, delay: float = 0.0, delay_order: int = 2,
                       load=None, band="auto", **legacy) -> GeneralizedPlant:
     r"""The generalized plant of the active gear: runway and sensor noise to weighted outputs.
@@ -125,10 +127,17 @@ def generalized_plant(model, weights=None, *, speed: float = 10.0,
     occupant : str, optional
         Whose seat and head ``"seat"`` and ``"head"`` mean
         (:attr:`Model.topology`); default the first declared.
-    actuator : aircraft_ss.active.implementation.Actuator, optional
+    actuator : "auto", None or aircraft_ss.active.implementation.Actuator, optional
         The actuator between each command and its gear force (bandwidth,
-        force and rate limits as weights); default none (the command is the
-        force).
+        force and rate limits as weights). None: none (the command is the
+        force). ``"auto"`` (default): none, but :func:`h2_design` and
+        :func:`hinf_design` rebuild the plant with the default Actuator (the
+        10 ms lag of the nonlinear closed loop) when their design without it
+        is unstable with that lag or on the full plant
+        (:func:`aircraft_ss.active.designs.with_actuator_choice`; a beam
+        fuselage's lightly damped modes), and then with the default Rolloff
+        too if that is not stable either; ``parameters["actuator_auto"]``
+        then True.
     rolloff : aircraft_ss.active.implementation.Rolloff, optional
         A weight rising with frequency on each command (the control
         sensitivity must roll off above its corner); default none.
@@ -344,16 +353,19 @@ def generalized_plant(model, weights=None, *, speed: float = 10.0,
               "pade_order": int(pade_order), "acc_noise": noise["acc"],
               "rate_noise": noise["rate"], "stroke_noise": noise["stroke"],
               "shaping_pole": a, "runway_intensity": q}
+    actuator = design_actuator(actuator)
+    params.update(actuator_choice=actuator,
+                  design_rebuild=functools.partial(generalized_plant, model, **given))
     if red is not None:
         params.update(design_band_hz=red.f_max, design_error=red.judged_error, design_reduction=red,
-                      design_search=isinstance(band, str),
-                      design_rebuild=functools.partial(generalized_plant, model, **given))
+                      design_search=isinstance(band, str))
     G = GeneralizedPlant(system, tuple(w_names), tuple(plant.controls), tuple(z_names),
                          tuple(plant.sensors), plant, params)
-    if actuator is not None or rolloff is not None or delay or load is not None:
+    if isinstance(actuator, Actuator) or rolloff is not None or delay or load is not None:
         from .implementation import with_implementation
 
-        G = with_implementation(G, actuator, rolloff, delay, delay_order, load)
+        G = with_implementation(G, actuator if isinstance(actuator, Actuator) else None, rolloff,
+                                delay, delay_order, load)
     return G
 
 
@@ -512,7 +524,7 @@ def _finish(G, s, kind, name, Ak, Bk, Ck, X, Y, gamma, bounds, h2_ric, params) -
         design = closed_loop_design(
             name, kind, G.plant, K, -np.asarray(K.C), argument="P",
             parameters={k: v for k, v in params.items() if isinstance(v, (int, float))},
-            reduction=params.get("design_reduction"))
+            reduction=params.get("design_reduction"), actuator=params.get("actuator_model"))
     return RobustDesign(name, kind, K, G, cl, gamma, bounds, h2_norm(cl), hinf_norm(cl),
                         h2_ric, X, Y, design, params)
 
@@ -526,27 +538,79 @@ def _searched(G: GeneralizedPlant, make, kind: str, name: str, screen=None) -> R
     H-infinity bisection: a tenth of its cost)."""
     red = G.parameters.get("design_reduction")
     if red is None or not G.parameters.get("design_search") or G.plant is None:
-        return make(G)
-    tries = []
+        return _with_actuator(G, make)
+    tries, fallback = [], None
     for cut in [red.f_max] + _higher_cuts(G.plant, red):
         Gc = G if cut == red.f_max else G.parameters["design_rebuild"](band=cut)
         where = ("the full plant" if cut is None else
                  f"the plant residualised above {Gc.parameters['design_band_hz']:.4g} Hz")
-        try:
+
+        def attempt(Gc, cut=cut):
             if screen is not None and cut is not None:
                 screen(Gc)
-            d = make(Gc)
+            return make(Gc)
+
+        try:
+            d = _with_actuator(Gc, attempt)
         except (ValueError, np.linalg.LinAlgError) as exc:
             tries.append(f"on {where}: {' '.join(str(exc).split())[:160]}")
+            continue
+        if d.design is not None and d.design.parameters.get("default_actuator_unstable"):
+            fallback = fallback or d              # stable, but not with the actuator: look on
+            tries.append(f"on {where}: stable, but unstable with the default actuator")
             continue
         d.parameters["design_tries"] = len(tries) + 1
         if d.design is not None:
             d.design.parameters["design_tries"] = len(tries) + 1
         return d
+    if fallback is not None:
+        fallback.parameters["design_tries"] = fallback.design.parameters["design_tries"] = len(tries)
+        return fallback
     raise UnstableDesignError(
         f"{kind} design {name!r}: no design plant gives a closed loop stable on the full plant (the "
         f"residualised modes are destabilised by the controller, or the Riccati equations on the full "
         f"plant fail): " + "; ".join(tries))
+
+
+def _with_actuator(G: GeneralizedPlant, make) -> RobustDesign:
+    """``make(G)``; for ``actuator="auto"``, on ``G`` rebuilt with the default Actuator where that is unstable.
+
+    The rule of :func:`aircraft_ss.active.designs.with_actuator_choice`: the
+    design without an actuator when its loop is stable on the full plant both
+    as it is and with the default actuator's lag, else the design on ``G``
+    rebuilt with that actuator (same cut) when its loop is stable, else with
+    that actuator and the default :class:`~aircraft_ss.active.implementation.Rolloff`
+    (a beam model's element modes above the roll-off's corner: without it the
+    H-infinity Riccati equations of the full beam plant may have no
+    stabilising solution)."""
+    from .designs import actuator_loop_growth
+
+    if G.parameters.get("actuator_choice") != "auto" or G.plant is None:
+        return make(G)
+    try:
+        d, failed = make(G), None
+    except RankConditionError:
+        raise                                     # the weights' fault: no actuator hides it
+    except (ValueError, np.linalg.LinAlgError) as exc:
+        d, failed = None, exc
+    if d is not None and (d.design is None or (d.design.stable
+                                               and actuator_loop_growth(d.design, Actuator()) < 0)):
+        return d
+    band = G.parameters.get("design_band_hz")
+    for extra in ({}, {"rolloff": Rolloff()}):
+        try:
+            da = make(G.parameters["design_rebuild"](band=band, actuator=Actuator(), **extra))
+        except (ValueError, np.linalg.LinAlgError):
+            continue
+        if da.design is not None and da.design.stable:
+            da.parameters["actuator_auto"] = True
+            da.design.parameters["actuator_auto"] = True
+            return da
+    if d is None:
+        raise failed
+    if d.design is not None:
+        d.design.parameters["default_actuator_unstable"] = True
+    return d
 
 
 def h2_design(P, nmeas: int | None = None, ncon: int | None = None, *,

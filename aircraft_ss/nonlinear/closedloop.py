@@ -172,7 +172,7 @@ def lagged_loop_growth(design, lag: float) -> float:
 
     Parameters
     ----------
-    design : ActiveDesign
+    design : ActiveDesign or RobustDesign
         A continuous design (``design.dt`` None).
     lag : float
         Time constant (s) of the lag between the command and the gear force, > 0.
@@ -183,8 +183,10 @@ def lagged_loop_growth(design, lag: float) -> float:
         The largest real part of the eigenvalues (1/s) of the linear loop
         :math:`\dot x = A x + B_u f`, :math:`\dot x_k = A_k x_k + B_k y`,
         :math:`\tau \dot f = C_k x_k + D_k y - f`, :math:`y = C_y x + D_{yu} f`
-        (the plant the controller is closed around, runway at rest): negative
-        for a loop the lag leaves stable.
+        (the plant with an ideal force source the controller is closed
+        around, runway at rest): negative for a loop the lag leaves stable.
+        It is :func:`aircraft_ss.active.designs.actuator_loop_growth` with the
+        first-order actuator of this lag, whatever actuator the design assumed.
 
     Examples
     --------
@@ -193,18 +195,10 @@ def lagged_loop_growth(design, lag: float) -> float:
     >>> bool(lagged_loop_growth(skyhook_design(paper_model()), 0.01) < 0)
     True
     """
-    lag = positive("lag", lag, "s")
-    s, k = design.measured_plant(), design.controller
-    ui = [s.input_labels.index(u) for u in k.output_labels]
-    yi = [s.output_labels.index(y) for y in k.input_labels]
-    A, B, C, D = (np.asarray(m, dtype=float) for m in (s.A, s.B, s.C, s.D))
-    Ak, Bk, Ck, Dk = (np.asarray(m, dtype=float) for m in (k.A, k.B, k.C, k.D))
-    Bu, Cy, Dyu = B[:, ui], C[yi], D[yi][:, ui]
-    n, nk, nu = A.shape[0], Ak.shape[0], len(ui)
-    Acl = np.block([[A, np.zeros((n, nk)), Bu],
-                    [Bk @ Cy, Ak, Bk @ Dyu],
-                    [Dk @ Cy / lag, Ck / lag, (Dk @ Dyu - np.eye(nu)) / lag]])
-    return float(np.linalg.eigvals(Acl).real.max())
+    from ..active.designs import actuator_loop_growth
+    from ..active.implementation import lag_actuator
+
+    return actuator_loop_growth(design, lag_actuator(lag))
 
 
 def closed_loop_run(plant: GroundPlant, design, profile, speed, duration, dt=1e-3,
@@ -337,14 +331,17 @@ def _closed_loop_run(plant, design, profile, speed, duration, dt, limits, method
     grow = lagged_loop_growth(design, limits.lag)
     if grow >= 0:
         red = getattr(design, "reduction", None)
+        act = getattr(design, "actuator", None)
+        knows = ("the design assumed an actuator of "
+                 f"{act.bandwidth_hz:.4g} Hz (a lag of {1 / (2 * math.pi * act.bandwidth_hz):.3g} s)"
+                 if act is not None else "the design assumed an ideal force source")
         warnings.warn(
-            f"design {design.name!r}: its loop is stable without the actuator lag but unstable with the "
+            f"design {design.name!r}: its loop is stable as designed but unstable with the "
             f"lag of {limits.lag:g} s (linearised at the static equilibrium, largest real part "
-            f"{grow:.4g} 1/s), so the run may grow until the actuators saturate or diverge; the design "
-            "does not know the actuator"
+            f"{grow:.4g} 1/s), so the run may grow until the actuators saturate or diverge; {knows}"
             + (f" (and was designed on the plant with {red.text()})" if red is not None else "")
-            + "; give ActuatorLimits(lag=...) nearer the design's assumption, or design with the "
-            "actuator's dynamics (generalized_plant(..., actuator=Actuator(...)))",
+            + "; give ActuatorLimits(lag=...) nearer the design's assumption, or design with this "
+            "actuator (actuator=lag_actuator(lag) in lqr_design, lqg_design or generalized_plant)",
             UserWarning, stacklevel=3)
     method, engine = _resolve(method, engine)
     if method in ("etdrk4", "waveform"):

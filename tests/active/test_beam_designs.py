@@ -8,6 +8,7 @@ import pytest
 from aircraft_ss.active import (
     UnstableDesignError,
     active_plant,
+    as_design,
     compare,
     design_plant,
     generalized_plant,
@@ -41,14 +42,21 @@ def test_rigid_designs_are_unchanged_bit_for_bit(model, turboprop):
           h2_design(generalized_plant(model, band=None)).controller)
 
 
-def _full_loop_max_real(design, full):
-    """Largest real part of the loop closed by hand: the full plant and a strictly proper controller."""
+def _full_loop_max_real(design, full, lag=None):
+    """Largest real part of the loop closed by hand: the full plant, a strictly proper controller
+    and, with ``lag`` (s), a first-order lag tau f' = u - f between each command u and force f."""
     s, k = full.system, design.controller
     assert np.all(np.asarray(k.D) == 0)
     ui = [s.input_labels.index(u) for u in k.output_labels]
     yi = [s.output_labels.index(y) for y in k.input_labels]
     A, Bu, Cy, Dyu = s.A, s.B[:, ui], s.C[yi], s.D[yi][:, ui]
-    Acl = np.block([[A, Bu @ k.C], [k.B @ Cy, k.A + k.B @ Dyu @ k.C]])
+    if lag is None:
+        Acl = np.block([[A, Bu @ k.C], [k.B @ Cy, k.A + k.B @ Dyu @ k.C]])
+    else:
+        n, nu = A.shape[0], len(ui)
+        Acl = np.block([[A, Bu, np.zeros((n, k.nstates))],
+                        [np.zeros((nu, n)), -np.eye(nu) / lag, k.C / lag],
+                        [k.B @ Cy, k.B @ Dyu, k.A]])
     return np.linalg.eigvals(Acl).real.max()
 
 
@@ -101,10 +109,16 @@ def test_every_kind_is_built_on_a_beam_model_and_stable_on_the_full_plant(beam_c
         d = d.design if hasattr(d, "generalized_plant") else d
         red = d.reduction
         assert red is not None and d.parameters["design_band_hz"] == red.f_max
-        assert d.closed_loop.nstates == full.system.nstates + d.controller.nstates
+        # the designs for an ideal force source are unstable with the default 10 ms actuator, so
+        # each is designed with it, and its closed loop holds it (one state per actuator)
+        assert d.actuator is not None and d.parameters["actuator_auto"]
+        nq = len(full.controls)
+        assert d.closed_loop.nstates == full.system.nstates + nq + d.controller.nstates
         assert d.stable
-        assert _full_loop_max_real(d, full) < 0             # an independent closing of the loop
-        assert "designed on the plant with" in str(d)
+        lag = 1 / (2 * np.pi * d.actuator.bandwidth_hz)
+        assert _full_loop_max_real(d, full, lag) < 0        # an independent closing of the loop
+        assert np.isclose(_full_loop_max_real(d, full, lag), d.poles().real.max(), rtol=1e-6, atol=1e-9)
+        assert "designed on the plant with" in str(d) and "designed with its actuator" in str(d)
         # the controller has the design plant's states, fewer than the full plant's
         assert d.controller.nstates < full.system.nstates + 60
 
@@ -131,25 +145,27 @@ def test_compare_and_the_nonlinear_comparison_take_all_five_on_a_beam_model(beam
         assert red is None or red.judged
     profile = runway.iso8608("C", 40.0, seed=2)
     plant = GroundPlant(beam_cabin)
-    # the designs assume an ideal actuator: the default 10 ms lag destabilises the beam's
-    # lightly damped modes, and the run says so instead of diverging
+    # a design for an ideal force source: the default 10 ms lag destabilises the beam's lightly
+    # damped modes, and the run says so instead of diverging
+    ideal = lqr_design(beam_cabin, actuator=None)
+    assert ideal.actuator is None and lagged_loop_growth(ideal, 1e-2) > 0
     with pytest.warns(UserWarning, match="unstable with the lag"):
-        closed_loop_run(plant, beam_designs["lqg"], profile, 10.0, 0.2)
-    assert lagged_loop_growth(beam_designs["lqg"], 1e-2) > 0
-    # skyhook, LQR and LQG are stable with a fast enough actuator and run on the nonlinear plant
-    limits = ActuatorLimits(lag=1e-5)
-    first = [beam_designs[k] for k in ("skyhook", "lqr", "lqg")]
-    assert all(lagged_loop_growth(d, limits.lag) < 0 for d in first)
-    nl = compare_nonlinear(plant, first, profile, 10.0, 1.0, limits=limits)
-    assert nl.designs == ("skyhook", "lqr", "lqg")
+        closed_loop_run(plant, ideal, profile, 10.0, 0.2)
+    # the default designs know that actuator: every kind is stable with it and runs on the
+    # nonlinear plant at the defaults, without a warning
+    assert all(lagged_loop_growth(d, ActuatorLimits().lag) < 0 for d in beam_designs.values())
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", UserWarning)
+        nl = compare_nonlinear(plant, list(beam_designs.values()), profile, 10.0, 1.0)
+    assert nl.designs == ("skyhook", "lqr", "lqg", "h2", "hinf")
     assert np.all(np.isfinite(nl.nonlinear)) and np.all(np.isfinite(nl.linear))
-    # the H2 and H-infinity designs are not, even then (central controllers with poles near
-    # 1e5 rad/s that lean on the sensors' direct feedthrough of the force): the comparison says so
-    h2 = beam_designs["h2"].design
-    assert lagged_loop_growth(h2, limits.lag) > 0
-    with pytest.warns(UserWarning, match="unstable with the lag"), \
-            pytest.raises(ValueError, match="diverged"):
-        compare_nonlinear(plant, [beam_designs["h2"]], profile, 10.0, 1.0, limits=limits)
+    # the four designed with the actuator have it in their linear loops: the nonlinear plant
+    # gives their linear prediction (within 1.1 % when measured; the skyhook, whose linear loop
+    # lacks the lag, is 64 % off)
+    assert not nl.saturated.any()
+    known = [i for i, d in enumerate(beam_designs.values()) if as_design(d).actuator is not None]
+    assert len(known) == 4
+    np.testing.assert_allclose(nl.nonlinear[known], nl.linear[known], rtol=0.03)
 
 
 @pytest.mark.slow
@@ -160,6 +176,11 @@ def test_the_shipped_flexible_model_gets_every_design():
     full = active_plant(m)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)
-        designs = [lqg_design(m), h2_design(generalized_plant(m)).design]
-    for d in designs:
-        assert d.reduction is not None and d.stable and _full_loop_max_real(d, full) < 0
+        designs = [lqr_design(m), lqg_design(m), h2_design(generalized_plant(m)).design]
+    for d in designs[1:]:
+        lag = 1 / (2 * np.pi * d.actuator.bandwidth_hz)      # designed with the default actuator
+        assert d.reduction is not None and d.stable and _full_loop_max_real(d, full, lag) < 0
+    from aircraft_ss.nonlinear import ActuatorLimits, lagged_loop_growth
+
+    # every one is stable with the nonlinear closed loop's default actuator
+    assert all(lagged_loop_growth(d, ActuatorLimits().lag) < 0 for d in designs)

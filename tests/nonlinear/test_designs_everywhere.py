@@ -53,11 +53,21 @@ def test_compare_and_the_nonlinear_loops_take_every_kind(turboprop, designs):
     # a smooth runway, no saturation, a fast actuator: the nonlinear plant stays near its
     # linearisation, so each design's nonlinear a_w is the linear closed loop's prediction
     smooth = runway.iso8608("A", 40.0, seed=5)
-    cmp = compare_nonlinear(plant, designs, smooth, 10.0, 2.0, limits=ActuatorLimits(1e9, 1e-4))
-    assert cmp.designs == ("skyhook", "lqr", "lqg", "h2", "hinf", "mine")
+    ideal = [d for d in designs if getattr(as_design(d, turboprop), "actuator", None) is None]
+    cmp = compare_nonlinear(plant, ideal, smooth, 10.0, 2.0, limits=ActuatorLimits(1e9, 1e-4))
+    assert cmp.designs == ("skyhook", "lqr", "lqg", "h2", "mine")
     assert not cmp.saturated.any()
-    # (not the H-infinity design: its central controller has poles near 7e6 rad/s and the
-    # 0.1 ms actuator lag, absent from the linear loop, changes its a_w by a factor of two)
-    keep = [i for i, d in enumerate(cmp.designs) if d != "hinf"]
-    np.testing.assert_allclose(cmp.nonlinear[keep], cmp.linear[keep], rtol=0.05)
-    assert np.isfinite(cmp.nonlinear).all()
+    np.testing.assert_allclose(cmp.nonlinear, cmp.linear, rtol=0.05)
+    # the H-infinity design for an ideal force source is unstable with the 10 ms actuator (its
+    # central controller has poles near 7e6 rad/s), so by default it is designed with that
+    # actuator, which its linear loop then holds: run with that actuator, the nonlinear plant
+    # gives the linear prediction (within 5.1 % here, the gear's nonlinearity: the same at a step
+    # of 0.1 ms, 2 % at 5 m/s; the designs for an ideal force source, run with the 10 ms lag
+    # their linear loops lack, are 8 % and 14 % off for LQG and H2)
+    hinf = as_design(designs[4], turboprop)
+    assert hinf.actuator is not None and hinf.parameters["actuator_auto"]
+    assert "designed with its actuator" in str(hinf)
+    cmp = compare_nonlinear(plant, [hinf], smooth, 10.0, 2.0,
+                            limits=ActuatorLimits(1e9, 1 / (2 * np.pi * hinf.actuator.bandwidth_hz)))
+    assert not cmp.saturated.any()
+    np.testing.assert_allclose(cmp.nonlinear, cmp.linear, rtol=0.07)
