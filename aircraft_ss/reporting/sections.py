@@ -250,9 +250,12 @@ def _nonlinear_active(plant) -> dict:
     caption = (f"Active gear on the nonlinear plant (`aircraft_ss.nonlinear.compare_nonlinear`): ISO 8608 class C at "
                f"{speed:g} m/s, {duration:g} s, seed {seed}, actuators saturating at "
                f"{limits.force / 1e3:g} kN with a {limits.lag * 1e3:g} ms lag; the linear prediction is the "
-               f"linear closed loop without limits; integrated by {', '.join(methods)} at 1 ms. Seat `a_w` "
+               f"linear closed loop without limits (with the design's actuator"
+               + (f": {', '.join(d.name for d in designs if d.actuator is not None)} designed with it, "
+                  "the others for an ideal force source" if any(d.actuator is not None for d in designs)
+                  else ": none, every design is for an ideal force source") + "); integrated by {', '.join(methods)} at 1 ms. Seat `a_w` "
                "after 2 s settling" + (f" (not built on this model: {'; '.join(failed)})" if failed else "")
-               + (f". UNSTABLE with the actuator lag (the designs assume an ideal actuator; their "
+               + (f". UNSTABLE with the actuator lag (the designs assume another actuator; their "
                   f"nonlinear figures are bounded by the saturation, not predictions): "
                   f"{', '.join(unstable)}" if unstable else "") + ":")
     return {"caption": caption, "rows": rows}

@@ -27,6 +27,11 @@ def test_every_applicable_section_is_written(beam_report, beam_cabin):
     # every design kind is built, the ones on a residualised plant say so
     assert "Not built on this model" not in index.split("## Active landing gear")[1].split("\n## ")[0]
     assert "Designed on a residualised plant" in index
+    # the designs that would be unstable with the actuator are designed with it, and none of the
+    # nonlinear runs is unstable with the lag
+    assert "Designed with the gear actuator" in index
+    nonlinear = index.split("## Nonlinear gear")[1].split("\n## ")[0]
+    assert "unstable with" not in nonlinear
 
 
 @pytest.mark.slow
