@@ -616,8 +616,7 @@ def _section_active(w: _Writer) -> str:
     planned = [f"{d.name} on the plant residualised above {d.reduction.f_max:.4g} Hz (error "
                f"{d.reduction.judged_error:.2g} of the largest response on the ride outputs, "
                f"0.1-80 Hz)" for d in cmp.designs.values() if getattr(d, "reduction", None) is not None]
-    knows = [f"{d.name} ({d.actuator.bandwidth_hz:.3g} Hz)" for d in cmp.designs.values()
-             if getattr(d, "actuator", None) is not None]
+    knows = [f"{d.name} ({d.actuator.bandwidth_hz:.3g} Hz)" for d in cmp.designs.values() if d.actuator]
     red = {d: 100 * cmp.reduction(rough, d) for d in cmp.designs if d != "passive"}
     said = ", ".join(f"{d} {v:.0f} %" for d, v in red.items())
     return "\n".join([
@@ -635,9 +634,8 @@ def _section_active(w: _Writer) -> str:
         *([""] + ["Designed on a residualised plant (the fast element modes make the Riccati "
                   "equations on the full plant inaccurate) and closed around the full plant, where "
                   f"every loop is stable: {'; '.join(planned)}."] if planned else []),
-        *([""] + ["Designed with the gear actuator (a first-order lag, in their closed loops "
-                  "here): the designs for an ideal force source are unstable with the 10 ms "
-                  f"actuator of the nonlinear closed loop: {', '.join(knows)}."] if knows else []),
+        *([""] + ["Designed with the gear actuator (in their closed loops here), being unstable with its "
+                  f"10 ms lag when designed for an ideal force source: {', '.join(knows)}."] if knows else []),
         "",
         "```", text, "```", "",
         "Runway height to head acceleration, open loop against each closed loop (one line "
