@@ -85,7 +85,37 @@ def fastest_mode(A) -> float:
     return float(np.max(np.abs(np.linalg.eigvals(A).imag), initial=0.0))
 
 
-def check_step(dt: float, omega_max: float, what: str, stacklevel: int = 3) -> None:
+def fastest_mode_below(A, f_max: float) -> float:
+    """Largest imaginary part (rad/s) of the eigenvalues of ``A`` up to ``f_max`` Hz; 0 if none.
+
+    Parameters
+    ----------
+    A : array_like, shape (n, n)
+        A state matrix (1/s).
+    f_max : float
+        The highest frequency counted (Hz).
+
+    Returns
+    -------
+    float
+        rad/s.
+
+    Examples
+    --------
+    >>> A = np.diag([-1.0, -1.0, -1.0, -1.0]) + np.array(
+    ...     [[0, 10.0, 0, 0], [-10.0, 0, 0, 0], [0, 0, 0, 1e4], [0, 0, -1e4, 0]])
+    >>> round(fastest_mode_below(A, 100.0), 6)      # the 1.6 kHz pair is above 100 Hz
+    10.0
+    """
+    A = np.asarray(A, dtype=float)
+    if A.size == 0:
+        return 0.0
+    im = np.abs(np.linalg.eigvals(A).imag)
+    return float(im[im <= 2 * np.pi * f_max * (1 + 1e-12)].max(initial=0.0))
+
+
+def check_step(dt: float, omega_max: float, what: str, stacklevel: int = 3,
+               omega_watched: float | None = None) -> None:
     """Refuse a step that aliases the fastest mode; warn when it resolves it poorly.
 
     Parameters
@@ -98,6 +128,11 @@ def check_step(dt: float, omega_max: float, what: str, stacklevel: int = 3) -> N
         The argument that sets the step, for the message (``"t"``).
     stacklevel : int, optional
         For the warning.
+    omega_watched : float, optional
+        The fastest mode whose peaks the result must resolve (rad/s), for the
+        warning only; default ``omega_max``. A ride-band result whose modes
+        above the band were kept for their share of the error, stated with it,
+        watches the band's modes only.
 
     Raises
     ------
@@ -129,8 +164,13 @@ def check_step(dt: float, omega_max: float, what: str, stacklevel: int = 3) -> N
             f"{what}: a step of {dt:.3g} s is {per:.2g} of a period of the fastest mode "
             f"({omega_max / (2 * np.pi):.3g} Hz, period {period:.3g} s): the response would be "
             f"aliased (meaningless); {advice}")
+    watched = omega_max if omega_watched is None else min(omega_watched, omega_max)
+    if not watched > 0:
+        return
+    per = 2 * np.pi / watched / dt
     if per < STEPS_WARNING:
         warnings.warn(
             f"{what}: only {per:.3g} steps per period of the fastest mode "
-            f"({omega_max / (2 * np.pi):.3g} Hz): peaks are missed between samples and the "
-            f"result is approximate; {advice}", RuntimeWarning, stacklevel=stacklevel)
+            f"({watched / (2 * np.pi):.3g} Hz): peaks are missed between samples and the "
+            f"result is approximate; use a step of at most {2 * np.pi / watched / 20:.3g} s "
+            "(20 per period)", RuntimeWarning, stacklevel=stacklevel)

@@ -1,6 +1,11 @@
 import os
 
 os.environ.setdefault("MPLBACKEND", "Agg")
+if os.environ.get("PYTEST_XDIST_WORKER"):
+    # one BLAS thread per worker: the workers already use every core, and threads of the
+    # eigen-decompositions of one worker competing with the other's only wait for each other
+    for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+        os.environ.setdefault(_var, "1")
 
 import pytest  # noqa: E402
 
@@ -294,6 +299,145 @@ point = "row_9_mount"
 """
 
 
+BEAM_TAIL_TOML = """
+[model]
+name = "beamtail"
+title = "Seven-node beam fuselage without roll (no lateral offsets), gears on points between nodes, three occupants"
+
+[fuselage]
+beam = "hull"
+
+[beams.hull]
+label = "hull"
+aft = ["-9 m", "-6 m", "-3 m", "0 m", "2 m", "5 m", "9 m"]
+EI = ["8e7 N*m^2", "9e7 N*m^2", "1.1e8 N*m^2", "1.1e8 N*m^2", "9e7 N*m^2", "6e7 N*m^2"]
+mass_per_length = "150 kg/m"
+node_masses = ["0 kg", "200 kg", "1800 kg", "3000 kg", "2200 kg", "500 kg", "100 kg"]
+node_inertias = ["0 kg*m^2", "0 kg*m^2", "400 kg*m^2", "900 kg*m^2", "600 kg*m^2", "0 kg*m^2", "0 kg*m^2"]
+dof_names = ["z", "slope"]
+
+[bodies.nw]
+mass = "60 kg"
+[bodies.mw_port]
+mass = "110 kg"
+[bodies.mw_stbd]
+mass = "110 kg"
+[bodies.cpt_seat]
+mass = "12 kg"
+[bodies.cpt_pelvis]
+mass = "25 kg"
+[bodies.cpt_torso]
+mass = "30 kg"
+[bodies.cpt_head]
+mass = "5 kg"
+[bodies.pax1_seat]
+mass = "9 kg"
+[bodies.pax1]
+mass = "70 kg"
+[bodies.pax2_seat]
+mass = "9 kg"
+[bodies.pax2]
+mass = "75 kg"
+
+[points.nose_leg]
+forward = "7.5 m"
+[points.port_leg]
+aft = "1.2 m"
+[points.stbd_leg]
+aft = "1.2 m"
+[points.cockpit]
+forward = "8.2 m"
+[points.row_2]
+forward = "1.5 m"
+[points.row_12]
+aft = "6.5 m"
+
+[links.nose_tyre]
+top = "nw"
+bottom = "ground:g_nose"
+k = "7e5 N/m"
+c = "1.2e3 N*s/m"
+[links.port_tyre]
+top = "mw_port"
+bottom = "ground:g_port"
+k = "1.1e6 N/m"
+c = "2.2e3 N*s/m"
+[links.stbd_tyre]
+top = "mw_stbd"
+bottom = "ground:g_stbd"
+k = "1.1e6 N/m"
+c = "2.2e3 N*s/m"
+[links.nose_oleo]
+top = "nose_leg"
+bottom = "nw"
+k = "1.8e5 N/m"
+c = "2.2e4 N*s/m"
+actuator = "f_nose"
+[links.port_oleo]
+top = "port_leg"
+bottom = "mw_port"
+k = "2.8e5 N/m"
+c = "4.0e4 N*s/m"
+actuator = "f_port"
+[links.stbd_oleo]
+top = "stbd_leg"
+bottom = "mw_stbd"
+k = "2.8e5 N/m"
+c = "4.0e4 N*s/m"
+actuator = "f_stbd"
+[links.cpt_mount]
+top = "cpt_seat"
+bottom = "cockpit"
+k = "4.5e4 N/m"
+c = "1.1e3 N*s/m"
+[links.cpt_cushion]
+top = "cpt_pelvis"
+bottom = "cpt_seat"
+k = "5.5e4 N/m"
+c = "1.8e3 N*s/m"
+[links.cpt_spine]
+top = "cpt_torso"
+bottom = "cpt_pelvis"
+k = "8e4 N/m"
+c = "1.5e3 N*s/m"
+[links.cpt_neck]
+top = "cpt_head"
+bottom = "cpt_torso"
+k = "1.4e5 N/m"
+c = "3e2 N*s/m"
+[links.pax1_mount]
+top = "pax1_seat"
+bottom = "row_2"
+k = "5e4 N/m"
+c = "1e3 N*s/m"
+[links.pax1_cushion]
+top = "pax1"
+bottom = "pax1_seat"
+k = "6.5e4 N/m"
+c = "2e3 N*s/m"
+[links.pax2_mount]
+top = "pax2_seat"
+bottom = "row_12"
+k = "5e4 N/m"
+c = "1e3 N*s/m"
+[links.pax2_cushion]
+top = "pax2"
+bottom = "pax2_seat"
+k = "6.5e4 N/m"
+c = "2e3 N*s/m"
+
+[occupants.captain]
+bodies = ["cpt_seat", "cpt_pelvis", "cpt_torso", "cpt_head"]
+point = "cockpit"
+[occupants.front_row]
+bodies = ["pax1_seat", "pax1"]
+point = "row_2"
+[occupants.back_row]
+bodies = ["pax2_seat", "pax2"]
+point = "row_12"
+"""
+
+
 def model_from_toml(text, name, variant="full"):
     """A model of a TOML description string (see docs/model-format.md)."""
     from aircraft_ss.model.core import Model
@@ -313,3 +457,9 @@ def turboprop():
 def beam_cabin():
     """The beam-fuselage model of :data:`BEAM_CABIN_TOML` (a gear on a beam node, three occupants)."""
     return model_from_toml(BEAM_CABIN_TOML, "beamcabin")
+
+
+@pytest.fixture(scope="session")
+def beam_tail():
+    """The beam-fuselage model of :data:`BEAM_TAIL_TOML` (no roll, gears on points, three occupants)."""
+    return model_from_toml(BEAM_TAIL_TOML, "beamtail")

@@ -67,3 +67,31 @@ def test_check_step_advice_is_a_step_that_passes():
         warnings.simplefilter("error")
         _limits.check_step(advice, w, "dt")
 
+
+
+def test_a_watched_mode_limits_the_warning_not_the_aliasing_error():
+    from aircraft_ss._limits import check_step
+
+    w = 2 * np.pi * 300.0                                  # 300 Hz: 3.3 steps per period at 1 ms
+    assert _limits.STEPS_WARNING == 10
+    with pytest.raises(ValueError, match="aliased"):
+        check_step(2e-3, w, "t", omega_watched=2 * np.pi * 10.0)     # 1.7 steps: still refused
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        check_step(1e-3, w, "t", omega_watched=2 * np.pi * 40.0)     # 25 steps of the watched mode
+    with pytest.warns(RuntimeWarning, match=r"fastest mode \(150 Hz\)"):
+        check_step(1e-3, w, "t", omega_watched=2 * np.pi * 150.0)    # 6.7 steps of it
+
+
+def test_modes_kept_above_the_ride_band_for_the_error_need_no_resolving(beam_cabin):
+    from aircraft_ss._limits import STEPS_WARNING, fastest_mode
+    from aircraft_ss.excitation import ride_band_plant
+
+    dt = 1.25e-3                       # 11 steps per period of the fastest ride-band mode (71 Hz)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        plant, red = ride_band_plant(beam_cabin, beam_cabin.to_statespace(), dt)
+    # a mode above 80 Hz is kept, with fewer steps per period than the warning asks of a
+    # ride-band mode, and the error is stated (and met)
+    assert red.met and red.f_max > 80.0
+    assert 1 / (fastest_mode(plant.A) / (2 * np.pi)) / dt < STEPS_WARNING

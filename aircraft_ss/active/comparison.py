@@ -17,12 +17,12 @@ import control
 import numpy as np
 
 from .._checks import check_speed, text_table
-from .._limits import check_step, fastest_mode
+from .._limits import STEPS_ERROR, check_step, fastest_mode, fastest_mode_below
 from ..algorithms.fastresponse import modal_forced_response
 from ..algorithms.signals import subsystem
 from ..comfort.iso2631 import evaluate as _comfort_evaluate
 from ..excitation.inputs import delayed_runway_response, runway_geometry
-from ..excitation.rideband import ISO2631_F_MAX, ride_band_plant
+from ..excitation.rideband import ISO2631_F_MAX, ride_band_cut, ride_band_plant
 from ..model.core import Model
 from ..model.statespace import output_groups
 from ..results import Result
@@ -490,7 +490,10 @@ def compare(model: Model, designs, runs: Sequence[Run] | None = None, *,
         until the fastest closed-loop mode up to the band (80 Hz for
         ``"auto"``) has at least 10 steps per period; the modes above are
         the band's (kept if the step samples them and the error needs them,
-        else residualised, each run's ``band`` said in ``reductions``).
+        else residualised, each run's ``band`` said in ``reductions``). With
+        ``band="auto"`` the step is halved further, to 1/16 of 2 ms at most,
+        until it samples every mode a loop keeps to meet the ride-band
+        tolerance, so that the default runs meet it.
     occupant : str, optional
         The occupant (:attr:`Model.topology`) whose seat and head give
         ``seat_a_w`` and ``head_rms``; default the first declared.
@@ -596,6 +599,13 @@ def compare(model: Model, designs, runs: Sequence[Run] | None = None, *,
         dt = 2e-3
         while omega_max > 0 and dt > 2 * np.pi / omega_max / 10:
             dt /= 2
+        if isinstance(band, str):
+            # and finer, down to 1/16 of it, while a loop's ride-band cut (the modes the
+            # tolerance needs) is not sampled: the runs then meet the tolerance
+            need = max((ride_band_cut(model, d.closed_loop) for d in designs.values() if not d.dt),
+                       default=0.0)
+            while need > 0 and dt * STEPS_ERROR * need > 1 and dt > 2e-3 / 16:
+                dt /= 2
         runs = default_runs(model, dt)
     runs = tuple(runs)
     if not runs:
@@ -616,8 +626,12 @@ def compare(model: Model, designs, runs: Sequence[Run] | None = None, *,
         for k, d in designs.items():
             loops[r.name, k], reductions[r.name, k] = (
                 (d.closed_loop, None) if band is None else loop(d, dt, f"runs: run {r.name!r}"))
+        # modes kept above the ride band for their share of the stated error need not be resolved
+        watched = max(fastest_mode_below(loops[r.name, k].A, ISO2631_F_MAX)
+                      if getattr(reductions[r.name, k], "judged", None) else
+                      fastest_mode(loops[r.name, k].A) for k in designs)
         check_step(dt, max(fastest_mode(loops[r.name, k].A) for k in designs),
-                   f"runs: run {r.name!r}", stacklevel=3)
+                   f"runs: run {r.name!r}", stacklevel=3, omega_watched=watched)
     metrics, responses = {}, {}
     for r in runs:
         for k, d in designs.items():

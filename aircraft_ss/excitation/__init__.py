@@ -11,6 +11,7 @@ _EXPORTS = {
     'RIDE_BAND': '.rideband',
     'RIDE_TOLERANCE': '.rideband',
     'ride_band_plant': '.rideband',
+    'ride_band_cut': '.rideband',
     'ride_outputs': '.rideband',
     'delayed_runway_response': '.inputs',
     'landing_impact': '.inputs',

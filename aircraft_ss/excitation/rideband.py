@@ -21,12 +21,12 @@ import control
 import numpy as np
 
 from .._checks import positive
-from .._limits import STEPS_ERROR, check_step, fastest_mode
+from .._limits import STEPS_ERROR, check_step, fastest_mode, fastest_mode_below
 
 if TYPE_CHECKING:
     from ..model.core import Model
 
-__all__ = ["ISO2631_F_MAX", "RIDE_BAND", "RIDE_TOLERANCE", "ride_outputs", "ride_band_plant"]
+__all__ = ["ISO2631_F_MAX", "RIDE_BAND", "RIDE_TOLERANCE", "ride_outputs", "ride_band_plant", "ride_band_cut"]
 
 #: Upper end of the frequency range of ISO 2631-1:1997 for health, comfort and perception
 #: (0.5 to 80 Hz, clause 1): the modes a ride run must resolve at least up to here.
@@ -98,6 +98,40 @@ def _auto_cut(model, plant, dt, tol):
     if ok.size:
         return float(allowed[ok[0]]), judged, limit, True
     return float(allowed[int(np.argmin(err))]), judged, limit, False
+
+
+def ride_band_cut(model: Model, plant: control.StateSpace, tol: float = RIDE_TOLERANCE) -> float:
+    """The cut (Hz) ``band="auto"`` keeps without a step limit: the modes a plant needs for the ride band.
+
+    Parameters
+    ----------
+    model : Model
+        The model (its roles give the ride outputs).
+    plant : control.StateSpace
+        Its plant, an active plant or a closed loop.
+    tol : float, optional
+        The tolerance (-), default :data:`RIDE_TOLERANCE`.
+
+    Returns
+    -------
+    float
+        0 for a plant without oscillatory modes above 80 Hz; else the lowest
+        cut (80 Hz or a mode frequency above it, Hz) whose residualised plant
+        is within ``tol`` on the :func:`ride_outputs` over :data:`RIDE_BAND`
+        (the smallest error's cut if none is). A step samples it without
+        aliasing at ``dt <= 1 / (2 cut)``.
+
+    Examples
+    --------
+    >>> from aircraft_ss import paper_model
+    >>> m = paper_model()
+    >>> ride_band_cut(m, m.to_statespace())        # every mode below 80 Hz
+    0.0
+    """
+    tol = positive("tol", tol, "-")
+    if fastest_mode(plant.A) / (2 * np.pi) <= ISO2631_F_MAX:
+        return 0.0
+    return _auto_cut(model, plant, None, tol)[0]
 
 
 def ride_band_plant(model: Model, plant: control.StateSpace, dt=None, band="auto", *, argument: str = "t",
@@ -184,8 +218,11 @@ def ride_band_plant(model: Model, plant: control.StateSpace, dt=None, band="auto
             red = modal_residualisation(plant, f_keep, band=(0.1, f_keep / 2))
             plant = red.system
     if dt is not None:
+        # modes kept above the ride band are there for their share of the stated error: the
+        # step need not resolve their peaks, only not alias them
+        watched = fastest_mode_below(plant.A, ISO2631_F_MAX) if red is not None and red.judged else None
         try:
-            check_step(dt, fastest_mode(plant.A), argument, stacklevel=4)
+            check_step(dt, fastest_mode(plant.A), argument, stacklevel=4, omega_watched=watched)
         except ValueError as exc:
             f = fastest_mode(plant.A) / (2 * np.pi)
             modes = model.modes()

@@ -247,14 +247,15 @@ def _nonlinear_active(plant) -> dict:
         sat = f"{r['saturated']:.1%} (saturates)" if r["saturated"] > 0 else "0"
         rows.append(f"| {r['design']} | {r['a_w_nonlinear']:.3f} | {red_n:.0%} | {r['a_w_linear']:.3f} "
                     f"| {red_l:.0%} | {r['peak_force'] / 1e3:.1f} | {sat} |")
+    knows = [d.name for d in designs if d.actuator is not None]
+    knows = (f"{', '.join(knows)} designed with it, the others for an ideal force source" if knows
+             else "none, every design is for an ideal force source")
     caption = (f"Active gear on the nonlinear plant (`aircraft_ss.nonlinear.compare_nonlinear`): ISO 8608 class C at "
                f"{speed:g} m/s, {duration:g} s, seed {seed}, actuators saturating at "
                f"{limits.force / 1e3:g} kN with a {limits.lag * 1e3:g} ms lag; the linear prediction is the "
-               f"linear closed loop without limits (with the design's actuator"
-               + (f": {', '.join(d.name for d in designs if d.actuator is not None)} designed with it, "
-                  "the others for an ideal force source" if any(d.actuator is not None for d in designs)
-                  else ": none, every design is for an ideal force source") + "); integrated by {', '.join(methods)} at 1 ms. Seat `a_w` "
-               "after 2 s settling" + (f" (not built on this model: {'; '.join(failed)})" if failed else "")
+               f"linear closed loop without limits (with the design's actuator: {knows}); integrated by "
+               f"{', '.join(methods)} at 1 ms. Seat `a_w` after 2 s settling"
+               + (f" (not built on this model: {'; '.join(failed)})" if failed else "")
                + (f". UNSTABLE with the actuator lag (the designs assume another actuator; their "
                   f"nonlinear figures are bounded by the saturation, not predictions): "
                   f"{', '.join(unstable)}" if unstable else "") + ":")

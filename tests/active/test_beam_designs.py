@@ -143,6 +143,12 @@ def test_compare_and_the_nonlinear_comparison_take_all_five_on_a_beam_model(beam
         assert np.isfinite(res.value(run, d, "seat_a_w"))
         red = res.reductions[run, d]
         assert red is None or red.judged
+    # the default runs are stepped finely enough for every loop to meet the ride-band tolerance
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        res = compare(beam_cabin, list(beam_designs.values()))
+    assert all(red is None or red.met for red in res.reductions.values())
+    assert any(red is not None for red in res.reductions.values())
     profile = runway.iso8608("C", 40.0, seed=2)
     plant = GroundPlant(beam_cabin)
     # a design for an ideal force source: the default 10 ms lag destabilises the beam's lightly

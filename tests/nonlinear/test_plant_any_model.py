@@ -21,7 +21,7 @@ def flexible():
     return flexible_model()
 
 
-@pytest.fixture(scope="module", params=["turboprop", "beam_cabin", "flexible"])
+@pytest.fixture(scope="module", params=["turboprop", "beam_cabin", "beam_tail", "flexible"])
 def any_model(request):
     return request.getfixturevalue(request.param)
 

@@ -32,6 +32,8 @@ def test_every_applicable_section_is_written(beam_report, beam_cabin):
     assert "Designed with the gear actuator" in index
     nonlinear = index.split("## Nonlinear gear")[1].split("\n## ")[0]
     assert "unstable with" not in nonlinear
+    assert "lqr, lqg designed with it, the others for an ideal force source" in nonlinear
+    assert "{" not in nonlinear and "join(" not in index          # every f-string formatted
 
 
 @pytest.mark.slow
