@@ -558,7 +558,7 @@ def passive_design(model, name: str = "passive") -> ActiveDesign:
 
 
 def skyhook_design(model, c_sky: float = 1e5, name: str = "skyhook",
-                   allow_unstable: bool = False) -> ActiveDesign:
+                   allow_unstable: bool = False, actuator=None) -> ActiveDesign:
     r"""Skyhook damping: each gear pushes against its mount's absolute velocity.
 
     Parameters
@@ -575,6 +575,11 @@ def skyhook_design(model, c_sky: float = 1e5, name: str = "skyhook",
     allow_unstable : bool, optional
         Warn (:class:`UnstableDesignWarning`) instead of raising for an
         unstable closed loop.
+    actuator : None or Actuator, optional
+        The law is the same with any actuator; an
+        :class:`~aircraft_ss.active.implementation.Actuator` puts it in the
+        design's closed loop (``design.actuator``), so that its linear
+        results hold the actuator's lag. Default None (an ideal force source).
 
     Returns
     -------
@@ -623,8 +628,13 @@ def skyhook_design(model, c_sky: float = 1e5, name: str = "skyhook",
     m = len(plant.controls)
     ctrl = control.ss(np.zeros((0, 0)), np.zeros((0, m)), np.zeros((m, 0)), Dc,
                       inputs=inputs, outputs=list(plant.controls), name=name)
+    from .implementation import design_actuator
+
+    actuator = design_actuator(actuator)
+    if isinstance(actuator, str):
+        raise ValueError("actuator: the skyhook law has no design to change; give None or an Actuator")
     return _finish(name, "skyhook", plant, ctrl, -Dc, "c_sky", allow_unstable,
-                   parameters={"c_sky": c_sky})
+                   parameters={"c_sky": c_sky}, actuator=actuator)
 
 
 def actuator_loop_growth(design, actuator) -> float:

@@ -108,3 +108,22 @@ def test_a_user_gain_is_not_redesigned(model):
         d = lqr_design(model, gain=0.5 * K)
     assert d.actuator is None
     np.testing.assert_array_equal(d.gain, 0.5 * K)
+
+
+def test_a_skyhook_with_its_actuator_predicts_the_nonlinear_run(beam_tail):
+    """The same law; with the actuator in its loop, the linear prediction is the nonlinear run's."""
+    from aircraft_ss.excitation import profiles as runway
+    from aircraft_ss.nonlinear import ActuatorLimits, GroundPlant, compare_nonlinear
+
+    ideal = skyhook_design(beam_tail)
+    real = skyhook_design(beam_tail, actuator=Actuator(), name="sky_real")
+    np.testing.assert_array_equal(ideal.controller.D, real.controller.D)
+    assert real.closed_loop.nstates == ideal.closed_loop.nstates + 3
+    cmp = compare_nonlinear(GroundPlant(beam_tail), [ideal, real], runway.iso8608("A", 40.0, seed=4),
+                            10.0, 2.0, limits=ActuatorLimits(1e9, 0.01))
+    assert not cmp.saturated.any()
+    # the ideal loop lacks the lag its nonlinear run has; the other holds it
+    assert abs(cmp.nonlinear[1] / cmp.linear[1] - 1) < 0.03      # 2.2 %
+    assert abs(cmp.nonlinear[0] / cmp.linear[0] - 1) > 0.5       # 76 % when measured
+    with pytest.raises(ValueError, match="skyhook"):
+        skyhook_design(beam_tail, actuator="auto")
