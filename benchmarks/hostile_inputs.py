@@ -473,6 +473,15 @@ for c in (NAN, -1.0, INF, "1e5"):
 for kw in ({"speed": NAN}, {"speed": -1.0}, {"roughness_class": "Q"}, {"acc_noise": 0.0}, {"acc_noise": NAN},
            {"rate_noise": -1.0}):
     error("robust designs", f"lqg_design({kw})", _call(AC, "lqg_design", paper(), **kw), *kw)
+for a in ("fast", 0.01, True, NAN):
+    for f in ("lqr_design", "lqg_design", "generalized_plant", "skyhook_design"):
+        error("robust designs", f"{f}(actuator={a!r})", _call(AC, f, paper(), actuator=a), "actuator")
+error("robust designs", "skyhook_design(actuator='auto')", _call(AC, "skyhook_design", paper(), actuator="auto"),
+      "actuator")
+error("robust designs", "actuated_system(actuator=0.01)",
+      lambda: __import__(AC, fromlist=["x"]).actuated_system(lqr().plant.system, lqr().plant.controls, 0.01),
+      "actuator")
+error("robust designs", "lag_actuator(-1)", _call(AC, "lag_actuator", -1.0), "lag")
 
 
 def _hinf(**kw):

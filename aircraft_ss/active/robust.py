@@ -234,6 +234,7 @@ def generalized_plant(model, weights=None, *, speed: float = 10.0,
     if legacy:
         raise TypeError(f"generalized_plant: unexpected keyword(s) {', '.join(legacy)}"
                         f"{suggest(next(iter(legacy)), ['weights', 'speed', 'roughness_class'])}")
+    actuator = design_actuator(actuator)
     given = dict(weights=weights, speed=speed, roughness_class=roughness_class,
                  pade_order=pade_order, sensors=sensors, acc_noise=acc_noise, rate_noise=rate_noise,
                  stroke_noise=stroke_noise, name=name, occupant=occupant, actuator=actuator,
@@ -353,7 +354,6 @@ def generalized_plant(model, weights=None, *, speed: float = 10.0,
               "pade_order": int(pade_order), "acc_noise": noise["acc"],
               "rate_noise": noise["rate"], "stroke_noise": noise["stroke"],
               "shaping_pole": a, "runway_intensity": q}
-    actuator = design_actuator(actuator)
     params.update(actuator_choice=actuator,
                   design_rebuild=functools.partial(generalized_plant, model, **given))
     if red is not None:
