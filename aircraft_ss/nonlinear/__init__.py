@@ -21,6 +21,7 @@ _EXPORTS = {
     'ground_runs': '.groundrun',
     'GearExceedance': '.groundrun',
     'gear_exceedances': '.groundrun',
+    'refuse_exceedances': '.groundrun',
     'integrate': '.integrators',
     'rk4': '.integrators',
     'rate_function': '.integrators',

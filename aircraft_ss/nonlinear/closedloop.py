@@ -26,7 +26,7 @@ from .._checks import flag, positive
 from ..comfort.iso2631 import evaluate
 from ..exceptions import ModelError
 from ..results import Result
-from .groundrun import GroundRun, ground_runs
+from .groundrun import GroundRun, ground_runs, refuse_exceedances
 from .integrators import METHODS
 from .plant import RK4_LIMIT, GroundPlant
 from .scenarios import _ground_profiles, check_resolution, run_steps, runway_inputs
@@ -82,6 +82,21 @@ def _sensor_maps(design, plant: GroundPlant):
         else:
             Ck.append(c); Dk.append(d); Pa.append(np.zeros(n)); kind.append("kin")
     return np.array(Ck), np.array(Dk), np.array(Pa), kind
+
+
+def _loop_inputs(plant: GroundPlant, design, profile, V, N, dt):
+    """What every closed-loop path steps with: times and runway inputs, sensor maps, controller.
+
+    Returns ``th`` (the half-step times, s), ``R`` and ``RDtrue`` (runway heights, m, and rates,
+    m/s, at them), ``RD`` (each step's mean rate), the sensor maps of :func:`_sensor_maps` and
+    the controller's ``(A, B, C, D)``."""
+    th = np.arange(2 * N + 1) * dt / 2
+    R, RDtrue = runway_inputs(plant, profile, V * th, V)
+    RD = (R[2::2] - R[:-2:2]) / dt
+    Ck, Dk, Pa, _ = _sensor_maps(design, plant)
+    ctrl = design.controller
+    return th, R, RDtrue, RD, (Ck, Dk, Pa), tuple(np.asarray(m, dtype=float)
+                                                  for m in (ctrl.A, ctrl.B, ctrl.C, ctrl.D))
 
 
 @dataclass(frozen=True, eq=False)
@@ -283,10 +298,8 @@ def closed_loop_run(plant: GroundPlant, design, profile, speed, duration, dt=1e-
     """
     strict = flag("strict", strict)
     result = _closed_loop_run(plant, design, profile, speed, duration, dt, limits, method, engine)
-    found = result.run.exceedances
-    if strict and found:
-        raise ValueError(f"the closed loop of {result.design!r} leaves the gear model: "
-                         + "; ".join(e.describe() for e in found))
+    if strict:
+        refuse_exceedances(f"the closed loop of {result.design!r}", result.run.exceedances)
     return result
 
 
@@ -362,12 +375,7 @@ def _closed_loop_run(plant, design, profile, speed, duration, dt, limits, method
         raise ValueError(f"dt = {dt:g} s is too coarse for the closed loop of {design.name!r} "
                          f"(|lambda| = {lam:.4g} 1/s); use dt <= {RK4_LIMIT / lam:.3g} s")
     n, na = model.n, len(model.actuators)
-    th = np.arange(2 * N + 1) * dt / 2
-    R, RDtrue = runway_inputs(plant, profile, V * th, V)
-    RD = (R[2::2] - R[:-2:2]) / dt
-    Ck, Dk, Pa, _ = _sensor_maps(design, plant)
-    ctrl = design.controller
-    Ac, Bc, Cc, Dc = (np.asarray(m, dtype=float) for m in (ctrl.A, ctrl.B, ctrl.C, ctrl.D))
+    th, R, RDtrue, RD, (Ck, Dk, Pa), (Ac, Bc, Cc, Dc) = _loop_inputs(plant, design, profile, V, N, dt)
     F = plant.F
     Fmax, tau = limits.force, limits.lag
 
@@ -442,12 +450,7 @@ def _closed_loop_sampled(plant: GroundPlant, design, profile, V, T, dt, limits):
                          f"use dt <= {RK4_LIMIT / lam:.3g} s")
     n, na = model.n, len(model.actuators)
     N = max(int(math.ceil(T / dt - 1e-9)), 1)
-    th = np.arange(2 * N + 1) * dt / 2
-    R, RDtrue = runway_inputs(plant, profile, V * th, V)
-    RD = (R[2::2] - R[:-2:2]) / dt
-    Ck, Dk, Pa, _ = _sensor_maps(design, plant)
-    ctrl = design.controller
-    Ac, Bc, Cc, Dc = (np.asarray(m, dtype=float) for m in (ctrl.A, ctrl.B, ctrl.C, ctrl.D))
+    th, R, RDtrue, RD, (Ck, Dk, Pa), (Ac, Bc, Cc, Dc) = _loop_inputs(plant, design, profile, V, N, dt)
     F = plant.F
     Fmax, tau = limits.force, limits.lag
 
@@ -497,13 +500,8 @@ def _closed_loop_etd(plant: GroundPlant, design, profile, V, T, dt, limits, meth
     dt, N = run_steps(plant, T, dt, "etdrk4")
     check_resolution(_ground_profiles(plant, profile, 1)[1], V, dt)
     n, na, g = model.n, len(model.actuators), len(plant.laws)
-    th = np.arange(2 * N + 1) * dt / 2
-    R, RDtrue = runway_inputs(plant, profile, V * th, V)
-    R = R[:, None]
-    RD = (R[2::2] - R[:-2:2]) / dt
-    Ck, Dk, Pa, _ = _sensor_maps(design, plant)
-    ctrl = design.controller
-    Ac, Bc, Cc, Dc = (np.asarray(m, dtype=float) for m in (ctrl.A, ctrl.B, ctrl.C, ctrl.D))
+    th, R, RDtrue, RD, (Ck, Dk, Pa), (Ac, Bc, Cc, Dc) = _loop_inputs(plant, design, profile, V, N, dt)
+    R, RD = R[:, None], RD[:, None]
     nc = Ac.shape[0]
     J, Jr, Jd, BN = (a[0] if a.ndim == 3 else a for a in etd_matrices(plant))
     FT = plant.F.T

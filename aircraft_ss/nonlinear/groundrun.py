@@ -14,7 +14,7 @@ from ..results import Result
 if TYPE_CHECKING:
     from .plant import GroundPlant
 
-__all__ = ['GroundRun', 'GearExceedance', 'PILOT_LIMIT', 'ground_runs', 'gear_exceedances']
+__all__ = ['GroundRun', 'GearExceedance', 'PILOT_LIMIT', 'ground_runs', 'gear_exceedances', 'refuse_exceedances']
 
 
 # ---------------------------------------------------------------------------
@@ -355,6 +355,25 @@ def gear_exceedances(plant: GroundPlant, t, s, d, Ft) -> list[tuple]:
     return out
 
 
+def refuse_exceedances(what: str, found) -> None:
+    """Raise where a run leaves the gear model: the ``strict=True`` of every run.
+
+    Parameters
+    ----------
+    what : str
+        The run, for the message (``"run 0 (taxi at 10 m/s)"``).
+    found : sequence of GearExceedance
+        Its exceedances (:func:`gear_exceedances`); nothing happens for none.
+
+    Raises
+    ------
+    ValueError
+        Naming each gear, quantity, value and limit.
+    """
+    if found:
+        raise ValueError(f"{what} leaves the gear model: " + "; ".join(e.describe() for e in found))
+
+
 def ground_runs(plant: GroundPlant, kind, t, Y, R, RD, lift, U=None, method="",
                 strict=False) -> list[GroundRun]:
     """The :class:`GroundRun` of each run of a batch, from its states at the full steps.
@@ -402,9 +421,7 @@ def ground_runs(plant: GroundPlant, kind, t, Y, R, RD, lift, U=None, method="",
     beyond = gear_exceedances(plant, t, s, d, Ft)
     if strict:
         for b, found in enumerate(beyond):
-            if found:
-                raise ValueError(f"run {b} ({kind if isinstance(kind, str) else kind[b]}) leaves the gear "
-                                 f"model: " + "; ".join(e.describe() for e in found))
+            refuse_exceedances(f"run {b} ({kind if isinstance(kind, str) else kind[b]})", found)
     out = []
     for b in range(Y.shape[1]):
         out.append(GroundRun(kind if isinstance(kind, str) else kind[b], t, tuple(g.name for g in plant.gears),
