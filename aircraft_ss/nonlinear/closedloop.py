@@ -308,25 +308,6 @@ def closed_loop_run(plant: GroundPlant, design, profile, speed, duration, dt=1e-
 _LOOP_CACHE = 8
 
 
-def _loop_stepper(plant, method, dt, J, Jr, Jd, BN):
-    """The ETDRK4 (or waveform) stepper of a linearised closed loop, kept on the plant by its matrices."""
-    import hashlib
-
-    from ..algorithms.expint import ETDRK4, Waveform
-
-    digest = hashlib.sha256(b"".join(np.ascontiguousarray(a).tobytes() + str(a.shape).encode()
-                                     for a in (J, Jr, Jd, BN))).hexdigest()
-    cache = plant.__dict__.setdefault("_loop_steppers", {})
-    key = (method, float(dt), digest)
-    if key in cache:
-        cache[key] = cache.pop(key)            # the most recently used last
-    else:
-        while len(cache) >= _LOOP_CACHE:
-            cache.pop(next(iter(cache)))       # the least recently used first
-        cache[key] = (Waveform if method == "waveform" else ETDRK4)(J, Jr, Jd, dt, BN)
-    return cache[key]
-
-
 def _closed_loop_run(plant, design, profile, speed, duration, dt, limits, method, engine) -> ClosedLoopRun:
     from ..active.designs import as_design
 
@@ -494,7 +475,7 @@ def _closed_loop_sampled(plant: GroundPlant, design, profile, V, T, dt, limits):
 def _closed_loop_etd(plant: GroundPlant, design, profile, V, T, dt, limits, method, engine="numpy"):
     """:func:`closed_loop_run` by ETDRK4 (or the waveform method) about the linearised closed loop."""
     from ..algorithms.expint import jacobians
-    from .integrators import etd_matrices, remainder_function
+    from .integrators import _stepper, etd_matrices, remainder_function
 
     model = plant.model
     dt, N = run_steps(plant, T, dt, "etdrk4")
@@ -535,7 +516,7 @@ def _closed_loop_etd(plant: GroundPlant, design, profile, V, T, dt, limits, meth
         _, cmd = loop(Z, R[i], RD[k], dF, np.zeros(Z.shape[:-1] + (na,)))
         return np.concatenate([dF, np.clip(cmd, -Fmax, Fmax) - cmd], axis=-1)
 
-    stepper = _loop_stepper(plant, method, dt, Jcl, Jrcl, Jdcl, BNcl)
+    stepper = _stepper(plant, dt, method, (Jcl, Jrcl, Jdcl, BNcl), keep=_LOOP_CACHE)
     if engine == "numba":
         Z = _compiled_loop(plant, loop, stepper, R, RD, mz, Fmax, dt)
     else:

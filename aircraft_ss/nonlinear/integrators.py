@@ -449,15 +449,30 @@ def check_finite(Y: np.ndarray, dt: float) -> np.ndarray:
     return Y
 
 
-def _stepper(plant: GroundPlant, dt, method="etdrk4"):
-    """The ETDRK4 (or waveform) step matrices of ``plant`` at step ``dt`` (cached per step)."""
+def _stepper(plant: GroundPlant, dt, method="etdrk4", matrices=None, keep=None):
+    """The ETDRK4 (or waveform) stepper at step ``dt``, kept on the plant.
+
+    Of the plant's own linearisation (:func:`etd_matrices`), cached per method and step; or of
+    other ``matrices`` ``(J, Jr, Jd, BN)`` (a closed loop), cached by their digest, the ``keep``
+    most recently used kept."""
     from ..algorithms.expint import ETDRK4, Waveform
 
-    cache = plant.__dict__.setdefault("_steppers", {})
-    if (method, dt) not in cache:
-        J, Jr, Jd, BN = etd_matrices(plant)
-        cache[method, dt] = (Waveform if method == "waveform" else ETDRK4)(J, Jr, Jd, dt, BN)
-    return cache[method, dt]
+    if matrices is None:
+        cache, key = plant.__dict__.setdefault("_steppers", {}), (method, dt)
+    else:
+        import hashlib
+
+        digest = hashlib.sha256(b"".join(np.ascontiguousarray(a).tobytes() + str(a.shape).encode()
+                                         for a in matrices)).hexdigest()
+        cache, key = plant.__dict__.setdefault("_loop_steppers", {}), (method, float(dt), digest)
+    if key in cache:
+        cache[key] = cache.pop(key)            # the most recently used last
+        return cache[key]
+    while keep is not None and len(cache) >= keep:
+        cache.pop(next(iter(cache)))           # the least recently used first
+    J, Jr, Jd, BN = etd_matrices(plant) if matrices is None else matrices
+    cache[key] = (Waveform if method == "waveform" else ETDRK4)(J, Jr, Jd, dt, BN)
+    return cache[key]
 
 
 def rk4(plant: GroundPlant, y0, dt, R, lift=None, U=None, engine="auto"):
