@@ -12,8 +12,9 @@ installed, batches of 16 runs per task), timed
 - serially (``executor=None``);
 - on a ``concurrent.futures.ProcessPoolExecutor`` of ``--workers`` processes;
 - on a dask ``LocalCluster`` of ``--workers`` worker processes of one thread
-  each (``client.get_executor()``; needs the ``[dask]`` extra; skipped with
-  ``--no-dask`` or when dask is not installed).
+  each, through ``client.get_executor()`` and through the client itself (the
+  plant scattered once, the runways sent to the workers directly); needs the
+  ``[dask]`` extra; skipped with ``--no-dask`` or when dask is not installed.
 
 The pool and the cluster are started and warmed (imports, numba's cached
 kernel loaded, in every worker) before the clock starts; the runways are
@@ -129,9 +130,13 @@ def main(argv=None):
                               dashboard_address=None) as cluster, Client(cluster) as client:
                 client.run(warm)
                 t, res = run(client.get_executor())
-            rows.append({"how": "dask LocalCluster", "workers": args.workers, "wall_s": t,
-                         "difference": agree(res)})
-            print(f"dask LocalCluster of {args.workers}: {t:.1f} s")
+                rows.append({"how": "dask LocalCluster", "workers": args.workers, "wall_s": t,
+                             "difference": agree(res)})
+                print(f"dask LocalCluster of {args.workers}: {t:.1f} s")
+                t, res = run(client)                # the plant scattered once, the runways direct
+                rows.append({"how": "dask Client", "workers": args.workers, "wall_s": t,
+                             "difference": agree(res)})
+                print(f"dask Client of {args.workers} (scattered): {t:.1f} s")
 
     load1 = load_average()
     for r in rows:

@@ -163,10 +163,12 @@ def monte_carlo(plant: GroundPlant, profiles, speed, duration=None, dt=1e-3, tra
     tracks : {1, 2, 3}, optional
     batch : int, optional
         Runs integrated together (vectorised) per task; default 16.
-    executor : concurrent.futures.Executor, optional
-        Runs the batches (``executor.map``); default serial. A process pool
-        or a ``dask.distributed`` client gives the same results: the batches
-        are the same either way.
+    executor : concurrent.futures.Executor or dask.distributed.Client, optional
+        Runs the batches (``executor.map``); default serial. A process pool,
+        a ``dask.distributed`` client or its ``get_executor()`` give the same
+        results: the batches are the same either way. A client is sent the
+        plant once (``client.scatter(plant, broadcast=True)``) and the runways
+        directly to its workers; the others get the plant with every batch.
     engine : {"auto", "numpy", "numba"}, optional
         As for :func:`integrate`; ``"auto"`` is resolved here, in the calling
         process, and the workers use that engine (so that they compute what
@@ -194,7 +196,17 @@ def monte_carlo(plant: GroundPlant, profiles, speed, duration=None, dt=1e-3, tra
     chunks = [profiles[i:i + batch] for i in range(0, len(profiles), batch)]
     args = ([plant] * len(chunks), chunks, [speed] * len(chunks), [duration] * len(chunks),
             [dt] * len(chunks), [tracks] * len(chunks), [engine] * len(chunks), [method] * len(chunks))
-    parts = list(map(_summaries, *args) if executor is None else executor.map(_summaries, *args))
+    if executor is None:
+        parts = list(map(_summaries, *args))
+    elif callable(getattr(executor, "scatter", None)) and callable(getattr(executor, "gather", None)):
+        # a dask.distributed Client: the plant goes to every worker once, not with every task,
+        # and the runways to the workers directly, not through the scheduler's task graph
+        shared = executor.scatter(plant, broadcast=True)
+        runways = executor.scatter(chunks)
+        parts = executor.gather(executor.map(_summaries, [shared] * len(chunks), runways, *args[2:],
+                                             pure=False))
+    else:
+        parts = list(executor.map(_summaries, *args))
     cat = [np.concatenate([p[i] for p in parts]) for i in range(6)]
     return MonteCarloResult(tuple(g.name for g in plant.gears), *cat[:5], method=f"{method} ({engine})",
                             out_of_model=cat[5])

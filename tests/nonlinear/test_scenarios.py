@@ -446,8 +446,11 @@ def test_monte_carlo_on_a_dask_cluster_equals_serial(plant):
             distributed.Client(cluster) as client:
         remote = monte_carlo(plant, profiles, 20.0, duration=1.0, dt=5e-4, batch=1,
                              executor=client.get_executor())
-    np.testing.assert_array_equal(serial.peak_strut_load, remote.peak_strut_load)
-    np.testing.assert_array_equal(serial.a_w, remote.a_w)
+        # the client itself: the plant scattered to the workers once
+        scattered = monte_carlo(plant, profiles, 20.0, duration=1.0, dt=5e-4, batch=1, executor=client)
+    for r in (remote, scattered):
+        np.testing.assert_array_equal(serial.peak_strut_load, r.peak_strut_load)
+        np.testing.assert_array_equal(serial.a_w, r.a_w)
 
 
 def test_parameter_sets_stacked_in_one_batch_equal_separate_runs(model):
