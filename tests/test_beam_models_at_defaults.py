@@ -23,8 +23,14 @@ from aircraft_ss.active import (
 from aircraft_ss.comfort.verdict import comfort_verdict
 from aircraft_ss.excitation import profiles as runway
 from aircraft_ss.excitation.inputs import taxi
-from aircraft_ss.nonlinear import ActuatorLimits, GroundPlant, compare_nonlinear, lagged_loop_growth
-from aircraft_ss.nonlinear import landing_run, taxi_run
+from aircraft_ss.nonlinear import (
+    ActuatorLimits,
+    GroundPlant,
+    compare_nonlinear,
+    lagged_loop_growth,
+    landing_run,
+    taxi_run,
+)
 
 
 @pytest.fixture(scope="module", params=["beam_tail", "flexible"])
