@@ -53,8 +53,10 @@ def feedback_form(design) -> tuple[control.StateSpace, control.StateSpace]:
     P : control.StateSpace
         The plant from the controller's outputs (the actuator forces, N) to
         its inputs (the sensors, SI; the plant states ``"state_*"`` for a
-        full-state LQR), runway inputs left out; discretised exactly
-        (zero-order hold) for a sampled design.
+        full-state LQR), runway inputs left out, with the design's actuator
+        (its commands, then) for a design that has one
+        (:meth:`~aircraft_ss.active.designs.ActiveDesign.loop_plant`);
+        discretised exactly (zero-order hold) for a sampled design.
     K_fb : control.StateSpace
         ``-K``, the design's controller with its sign flipped, names kept:
         ``control.feedback(P, K_fb)`` (``u = -K_fb y``) is the design's loop.
@@ -73,7 +75,7 @@ def feedback_form(design) -> tuple[control.StateSpace, control.StateSpace]:
     if d is None:
         raise TypeError(f"design: expected an ActiveDesign, got {type(design).__name__}")
     K = d.controller
-    sysplant = d.measured_plant()
+    sysplant = d.loop_plant()
     P = sysplant[list(K.input_labels), list(K.output_labels)]
     P = control.ss(P.A, P.B, P.C, P.D, states=sysplant.state_labels, inputs=K.output_labels,
                    outputs=K.input_labels, name="plant")

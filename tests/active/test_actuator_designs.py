@@ -127,3 +127,13 @@ def test_a_skyhook_with_its_actuator_predicts_the_nonlinear_run(beam_tail):
     assert abs(cmp.nonlinear[0] / cmp.linear[0] - 1) > 0.5       # 76 % when measured
     with pytest.raises(ValueError, match="skyhook"):
         skyhook_design(beam_tail, actuator="auto")
+
+
+def test_the_feedback_form_of_a_design_with_its_actuator_is_its_loop(model):
+    import control
+
+    d = lqg_design(model, actuator=Actuator(bandwidth_hz=8.0))
+    P, K_fb = d.feedback_form()
+    assert P.nstates == active_plant(model).system.nstates + 3        # the actuator's states
+    np.testing.assert_allclose(np.sort_complex(control.feedback(P, K_fb).poles()),
+                               np.sort_complex(d.poles()), rtol=1e-7)
