@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import dataclasses
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
@@ -17,16 +16,15 @@ from ..excitation.profiles import ISO8608_BAND, ISO8608_N0
 from ..model.statespace import output_groups
 from ..results import Result
 from .designs import _as_plant, _finish, _with_state_outputs, search_design_plants, with_actuator_choice
-from .implementation import actuated_system, design_actuator
-from .plant import ActivePlant, sensor_kind
+from .implementation import design_actuator
+from .plant import ActivePlant, actuated_plant, sensor_kind
 from .runs import roughness_level
 from .weights import inverse_unit, weight_terms
 
 if TYPE_CHECKING:
     from .designs import ActiveDesign
 
-__all__ = ['LQRCost', 'DEFAULT_WEIGHTS', 'lqr_cost', 'lqr_design', 'lqg_design', 'legacy_weights',
-           'actuated_plant']
+__all__ = ['LQRCost', 'DEFAULT_WEIGHTS', 'lqr_cost', 'lqr_design', 'lqg_design', 'legacy_weights']
 
 
 #: Default weights of the LQR cost (:func:`lqr_cost`), per signal in the inverse
@@ -357,32 +355,6 @@ def lqr_design(model, *, weights=None, gain=None, name: str = "lqr", allow_unsta
                        sysplant=sysplant, actuator=act)
 
     return with_actuator_choice(build, actuator, allow_unstable)
-
-
-def actuated_plant(plant: ActivePlant, actuator) -> ActivePlant:
-    """The active plant with an actuator between each command and its gear force.
-
-    Parameters
-    ----------
-    plant : ActivePlant
-    actuator : aircraft_ss.active.implementation.Actuator
-
-    Returns
-    -------
-    ActivePlant
-        Same model and signals; ``system`` is
-        :func:`aircraft_ss.active.implementation.actuated_system` of the
-        plant's (the controls are the commands, N).
-
-    Examples
-    --------
-    >>> from aircraft_ss import paper_model
-    >>> from aircraft_ss.active import active_plant
-    >>> from aircraft_ss.active.implementation import Actuator
-    >>> actuated_plant(active_plant(paper_model()), Actuator()).system.nstates
-    25
-    """
-    return dataclasses.replace(plant, system=actuated_system(plant.system, plant.controls, actuator))
 
 
 def _with_actuator_model(K, dp: ActivePlant, plant: ActivePlant, inputs, name):

@@ -49,6 +49,7 @@ __all__ = [
     "role_outputs",
     "gear_mounts",
     "design_plant",
+    "actuated_plant",
 ]
 
 
@@ -486,6 +487,34 @@ def sensor_kind(name: str, floors=()) -> str:
     return "stroke"
 
 
+
+
+def actuated_plant(plant: ActivePlant, actuator) -> ActivePlant:
+    """The active plant with an actuator between each command and its gear force.
+
+    Parameters
+    ----------
+    plant : ActivePlant
+    actuator : aircraft_ss.active.implementation.Actuator
+
+    Returns
+    -------
+    ActivePlant
+        Same model and signals; ``system`` is
+        :func:`aircraft_ss.active.implementation.actuated_system` of the
+        plant's (the controls are the commands, N).
+
+    Examples
+    --------
+    >>> from aircraft_ss import paper_model
+    >>> from aircraft_ss.active import active_plant
+    >>> from aircraft_ss.active.implementation import Actuator
+    >>> actuated_plant(active_plant(paper_model()), Actuator()).system.nstates
+    25
+    """
+    from .implementation import actuated_system
+
+    return dataclasses.replace(plant, system=actuated_system(plant.system, plant.controls, actuator))
 
 
 def design_plant(plant, band="auto"):
