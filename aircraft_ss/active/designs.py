@@ -613,7 +613,12 @@ def skyhook_design(model, c_sky: float = 1e5, name: str = "skyhook",
     >>> print(d.controller.D[0, 0])
     -200000.0
     """
+    from .implementation import design_actuator
+
     allow_unstable = flag("allow_unstable", allow_unstable)
+    actuator = design_actuator(actuator)
+    if isinstance(actuator, str):
+        raise ValueError("actuator: the skyhook law has no design to change; give None or an Actuator")
     plant = _as_plant(model)
     identifier("name", name)
     c_sky = non_negative("c_sky", c_sky, "N*s/m")
@@ -628,11 +633,6 @@ def skyhook_design(model, c_sky: float = 1e5, name: str = "skyhook",
     m = len(plant.controls)
     ctrl = control.ss(np.zeros((0, 0)), np.zeros((0, m)), np.zeros((m, 0)), Dc,
                       inputs=inputs, outputs=list(plant.controls), name=name)
-    from .implementation import design_actuator
-
-    actuator = design_actuator(actuator)
-    if isinstance(actuator, str):
-        raise ValueError("actuator: the skyhook law has no design to change; give None or an Actuator")
     return _finish(name, "skyhook", plant, ctrl, -Dc, "c_sky", allow_unstable,
                    parameters={"c_sky": c_sky}, actuator=actuator)
 
@@ -689,6 +689,13 @@ def actuator_loop_growth(design, actuator) -> float:
     return float(np.linalg.eigvals(Acl).real.max())
 
 
+def _keeps_ideal(design) -> bool:
+    """The ``"auto"`` rule's test of a design for an ideal force source: stable, and with the default actuator."""
+    from .implementation import Actuator
+
+    return design.stable and bool(design.dt or actuator_loop_growth(design, Actuator()) < 0)
+
+
 def with_actuator_choice(build, actuator, allow_unstable: bool = False):
     """A design for an ideal force source, or with the actuator: the ``actuator`` argument of every design.
 
@@ -733,7 +740,7 @@ def with_actuator_choice(build, actuator, allow_unstable: bool = False):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", UnstableDesignWarning)
         ideal = build(None, True)
-        if ideal.stable and (ideal.dt or actuator_loop_growth(ideal, Actuator()) < 0):
+        if _keeps_ideal(ideal):
             return ideal
         try:
             real = build(Actuator(), True)

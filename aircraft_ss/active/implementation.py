@@ -473,7 +473,7 @@ def with_implementation(G: GeneralizedPlant, actuator, rolloff, delay, delay_ord
     if actuator is not None:
         params.update(actuator_bandwidth_hz=actuator.bandwidth_hz, actuator_order=actuator.order,
                       force_limit=actuator.force_limit, rate_limit=actuator.rate_limit,
-                      actuator_model=actuator, actuator_choice=actuator)
+                      actuator_choice=actuator)
     if rolloff is not None:
         params.update(rolloff_corner_hz=rolloff.corner_hz, rolloff_ratio=rolloff.ratio,
                       rolloff_reference=rolloff.reference)

@@ -524,7 +524,8 @@ def _finish(G, s, kind, name, Ak, Bk, Ck, X, Y, gamma, bounds, h2_ric, params) -
         design = closed_loop_design(
             name, kind, G.plant, K, -np.asarray(K.C), argument="P",
             parameters={k: v for k, v in params.items() if isinstance(v, (int, float))},
-            reduction=params.get("design_reduction"), actuator=params.get("actuator_model"))
+            reduction=params.get("design_reduction"),
+            actuator=a if isinstance(a := params.get("actuator_choice"), Actuator) else None)
     return RobustDesign(name, kind, K, G, cl, gamma, bounds, h2_norm(cl), hinf_norm(cl),
                         h2_ric, X, Y, design, params)
 
@@ -583,7 +584,7 @@ def _with_actuator(G: GeneralizedPlant, make) -> RobustDesign:
     (a beam model's element modes above the roll-off's corner: without it the
     H-infinity Riccati equations of the full beam plant may have no
     stabilising solution)."""
-    from .designs import actuator_loop_growth
+    from .designs import _keeps_ideal
 
     if G.parameters.get("actuator_choice") != "auto" or G.plant is None:
         return make(G)
@@ -593,8 +594,7 @@ def _with_actuator(G: GeneralizedPlant, make) -> RobustDesign:
         raise                                     # the weights' fault: no actuator hides it
     except (ValueError, np.linalg.LinAlgError) as exc:
         d, failed = None, exc
-    if d is not None and (d.design is None or (d.design.stable
-                                               and actuator_loop_growth(d.design, Actuator()) < 0)):
+    if d is not None and (d.design is None or _keeps_ideal(d.design)):
         return d
     band = G.parameters.get("design_band_hz")
     for extra in ({}, {"rolloff": Rolloff()}):
