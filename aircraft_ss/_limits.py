@@ -107,11 +107,36 @@ def fastest_mode_below(A, f_max: float) -> float:
     >>> round(fastest_mode_below(A, 100.0), 6)      # the 1.6 kHz pair is above 100 Hz
     10.0
     """
+    return fastest_modes(A, f_max)[1]
+
+
+def fastest_modes(A, f_max: float) -> tuple[float, float]:
+    """:func:`fastest_mode` and :func:`fastest_mode_below` of ``A`` from one eigen-decomposition.
+
+    Parameters
+    ----------
+    A : array_like, shape (n, n)
+        A state matrix (1/s).
+    f_max : float
+        The highest frequency counted for the second (Hz).
+
+    Returns
+    -------
+    tuple of float
+        The fastest oscillatory mode, and the fastest up to ``f_max`` (rad/s).
+
+    Examples
+    --------
+    >>> A = np.array([[-1.0, 10.0], [-10.0, -1.0]])
+    >>> [round(w, 6) for w in fastest_modes(A, 1.0)]       # 1.6 Hz: above 1 Hz
+    [10.0, 0.0]
+    """
     A = np.asarray(A, dtype=float)
     if A.size == 0:
-        return 0.0
+        return 0.0, 0.0
     im = np.abs(np.linalg.eigvals(A).imag)
-    return float(im[im <= 2 * np.pi * f_max * (1 + 1e-12)].max(initial=0.0))
+    return (float(im.max(initial=0.0)),
+            float(im[im <= 2 * np.pi * f_max * (1 + 1e-12)].max(initial=0.0)))
 
 
 def check_step(dt: float, omega_max: float, what: str, stacklevel: int = 3,

@@ -17,7 +17,7 @@ import control
 import numpy as np
 
 from .._checks import check_speed, text_table
-from .._limits import STEPS_ERROR, check_step, fastest_mode, fastest_mode_below
+from .._limits import STEPS_ERROR, check_step, fastest_mode, fastest_modes
 from ..algorithms.fastresponse import modal_forced_response
 from ..algorithms.signals import subsystem
 from ..comfort.iso2631 import evaluate as _comfort_evaluate
@@ -627,11 +627,11 @@ def compare(model: Model, designs, runs: Sequence[Run] | None = None, *,
             loops[r.name, k], reductions[r.name, k] = (
                 (d.closed_loop, None) if band is None else loop(d, dt, f"runs: run {r.name!r}"))
         # modes kept above the ride band for their share of the stated error need not be resolved
-        watched = max(fastest_mode_below(loops[r.name, k].A, ISO2631_F_MAX)
-                      if getattr(reductions[r.name, k], "judged", None) else
-                      fastest_mode(loops[r.name, k].A) for k in designs)
-        check_step(dt, max(fastest_mode(loops[r.name, k].A) for k in designs),
-                   f"runs: run {r.name!r}", stacklevel=3, omega_watched=watched)
+        fast = {k: fastest_modes(loops[r.name, k].A, ISO2631_F_MAX) for k in designs}
+        watched = max(w[1] if getattr(reductions[r.name, k], "judged", None) else w[0]
+                      for k, w in fast.items())
+        check_step(dt, max(w[0] for w in fast.values()), f"runs: run {r.name!r}", stacklevel=3,
+                   omega_watched=watched)
     metrics, responses = {}, {}
     for r in runs:
         for k, d in designs.items():

@@ -21,7 +21,7 @@ import control
 import numpy as np
 
 from .._checks import positive
-from .._limits import STEPS_ERROR, check_step, fastest_mode, fastest_mode_below
+from .._limits import STEPS_ERROR, check_step, fastest_mode, fastest_modes
 
 if TYPE_CHECKING:
     from ..model.core import Model
@@ -220,11 +220,12 @@ def ride_band_plant(model: Model, plant: control.StateSpace, dt=None, band="auto
     if dt is not None:
         # modes kept above the ride band are there for their share of the stated error: the
         # step need not resolve their peaks, only not alias them
-        watched = fastest_mode_below(plant.A, ISO2631_F_MAX) if red is not None and red.judged else None
+        fastest, below = fastest_modes(plant.A, ISO2631_F_MAX)
+        watched = below if red is not None and red.judged else None
         try:
-            check_step(dt, fastest_mode(plant.A), argument, stacklevel=4, omega_watched=watched)
+            check_step(dt, fastest, argument, stacklevel=4, omega_watched=watched)
         except ValueError as exc:
-            f = fastest_mode(plant.A) / (2 * np.pi)
+            f = fastest / (2 * np.pi)
             modes = model.modes()
             j = int(np.argmin(np.abs(np.asarray(modes.frequencies_hz) - f)))
             name = modes.names[j] if getattr(modes, "names", None) else f"mode {j + 1}"
