@@ -3,12 +3,15 @@
 from __future__ import annotations
 
 import importlib
+import importlib.util
 import pkgutil
+import sys
 from pathlib import Path
 
 import aircraft_ss
 
 PACKAGE = Path(aircraft_ss.__file__).parent
+BENCHMARKS = PACKAGE.parent / "benchmarks"
 #: Fewest public modules a walk must see (today's count, rounded down): a move
 #: into a subpackage that a walk does not enter fails here, not silently.
 MIN_PUBLIC_MODULES = 55
@@ -68,3 +71,15 @@ def control_result_instances(model) -> dict:
         "MassProperties": mass_properties(model),
         "Residualised": modal_residualisation(model.to_statespace(), 20.0),
     }
+
+
+def benchmark_script(script: str, module_name: str):
+    """A script of benchmarks/ imported as a module, registered under ``module_name``.
+
+    Its dataclasses look themselves up in ``sys.modules``, so the module is registered there
+    before it runs; the caller may pop it when done."""
+    spec = importlib.util.spec_from_file_location(module_name, BENCHMARKS / script)
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[module_name] = module
+    spec.loader.exec_module(module)
+    return module

@@ -6,24 +6,20 @@ the same case run with a sweep slowed eightfold (monkeypatched) must fall
 below its floor and make ``--check`` exit 1.
 """
 
-import importlib.util
 import json
 import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
+from _package import benchmark_script
 
 ROOT = Path(__file__).resolve().parents[1]
 
 
 @pytest.fixture(scope="module")
 def bench():
-    spec = importlib.util.spec_from_file_location("benchmarks_run", ROOT / "benchmarks" / "run.py")
-    module = importlib.util.module_from_spec(spec)
-    sys.modules["benchmarks_run"] = module      # its dataclasses look themselves up there
-    spec.loader.exec_module(module)
-    yield module
+    yield benchmark_script("run.py", "benchmarks_run")
     sys.modules.pop("benchmarks_run", None)
 
 

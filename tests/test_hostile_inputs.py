@@ -7,24 +7,12 @@ with a per-case timeout and a fresh working directory that must stay empty. A ca
 silent answer, a misleading error, a hang or a stray file fails here, with its message.
 """
 
-import importlib.util
-import sys
 from pathlib import Path
 
 import pytest
+from _package import benchmark_script
 
-ROOT = Path(__file__).resolve().parents[1]
-
-
-def _harness():
-    spec = importlib.util.spec_from_file_location("hostile_inputs", ROOT / "benchmarks" / "hostile_inputs.py")
-    module = importlib.util.module_from_spec(spec)
-    sys.modules["hostile_inputs"] = module           # its dataclasses look themselves up there
-    spec.loader.exec_module(module)
-    return module
-
-
-HARNESS = _harness()
+HARNESS = benchmark_script("hostile_inputs.py", "hostile_inputs")
 
 
 def test_the_harness_covers_every_layer_with_a_few_hundred_inputs():
